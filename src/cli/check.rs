@@ -1,0 +1,67 @@
+//! `subgoal check`: validate puzzle files and summarise each on one line.
+
+use std::path::PathBuf;
+
+use subgoal::puzzle::{self, Puzzle};
+
+/// Check puzzle files (.toml or .g) and print a one-line summary of each.
+///
+/// Exits 0 when every file is a valid puzzle, 2 otherwise (each problem is printed with its
+/// file, line and field).
+#[derive(clap::Args)]
+#[command(
+    after_help = "Example:\n  subgoal check puzzles/*.toml ../shared/benchmarks/puzzles/p3-maze.g"
+)]
+pub struct Args {
+    /// Puzzle files to check.
+    #[arg(required = true)]
+    files: Vec<PathBuf>,
+}
+
+fn fmt2(p: [f64; 2]) -> String {
+    format!("({}, {})", round(p[0]), round(p[1]))
+}
+
+fn round(x: f64) -> f64 {
+    (x * 1e4).round() / 1e4
+}
+
+/// The one-line summary of a valid puzzle.
+pub fn summary(p: &Puzzle) -> String {
+    let goal_obj = p
+        .goal_object()
+        .map_or("none".to_string(), |i| format!("'{}'", p.objects[i].name));
+    format!(
+        "{} walls, {} objects (goal object {goal_obj}), agent radius {} at {}, goal region {} x {} at {}, {} Hum subgoals",
+        p.walls.len(),
+        p.objects.len(),
+        round(p.agent.radius),
+        fmt2(p.agent.start),
+        round(p.goal.size[0]),
+        round(p.goal.size[1]),
+        fmt2(p.goal.center),
+        p.hum_subgoals.len()
+    )
+}
+
+pub fn run(args: Args) -> anyhow::Result<u8> {
+    let mut bad = 0;
+    for f in &args.files {
+        match puzzle::load(f) {
+            Ok(l) => {
+                super::print_warnings(&l.warnings);
+                println!("{}: ok: {}", f.display(), summary(&l.puzzle));
+            }
+            Err(e) => {
+                bad += 1;
+                eprintln!("{e}");
+            }
+        }
+    }
+    if bad > 0 {
+        eprintln!("{bad} of {} files are not valid puzzles", args.files.len());
+        Ok(super::EXIT_BAD_INPUT)
+    } else {
+        Ok(0)
+    }
+}

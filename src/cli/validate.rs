@@ -1,0 +1,44 @@
+//! `subgoal validate`: re-check a plan file against a puzzle.
+
+use std::path::PathBuf;
+
+use subgoal::plan::{self, Plan};
+use subgoal::puzzle;
+
+/// Re-check a plan (JSON, see docs/plan-format.md) against a puzzle with the independent
+/// validator.
+///
+/// Exits 0 when the plan is valid, 1 with the reason when it is not, 2 when the puzzle or the
+/// plan cannot be read.
+#[derive(clap::Args)]
+#[command(
+    after_help = "Example:\n  subgoal validate puzzles/free-cube.toml --plan tests/data/free-cube-plan.json"
+)]
+pub struct Args {
+    /// The puzzle (.toml or .g).
+    puzzle: PathBuf,
+    /// The plan file.
+    #[arg(long)]
+    plan: PathBuf,
+}
+
+pub fn run(args: Args) -> anyhow::Result<u8> {
+    let loaded = puzzle::load(&args.puzzle)?;
+    super::print_warnings(&loaded.warnings);
+    let plan = Plan::load(&args.plan)?;
+    match plan::validate(&loaded.puzzle, &plan) {
+        Ok(s) => {
+            println!(
+                "valid: {} segments, {} pick-places, path length {:.3} m",
+                plan.segments.len(),
+                s.carries,
+                s.length
+            );
+            Ok(0)
+        }
+        Err(e) => {
+            println!("invalid: {e}");
+            Ok(1)
+        }
+    }
+}

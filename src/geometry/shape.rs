@@ -1,0 +1,229 @@
+//! Convex planar shapes as a core (point, segment or box) inflated by a radius, and their
+//! signed distance.
+//!
+//! Every shape of the model is such a shape: a disk is a point core with the disk's radius, a
+//! rounded box is a box core of half extents `size / 2 - radius` inflated by `radius`. Splitting
+//! off the radius keeps every parry2d query on polygons, where it is exact, and the rounding is
+//! added analytically.
+
+use parry2d_f64::math::{Pose, Vec2};
+use parry2d_f64::query;
+use parry2d_f64::shape::{Ball, Cuboid, Segment, Shape};
+
+use crate::puzzle::RoundedBox;
+
+/// Half extents below this are treated as zero (the core degenerates to a segment or point).
+const DEGENERATE: f64 = 1e-12;
+
+/// A distance larger than any scene: the prediction margin handed to parry's contact query so
+/// that it always reports the signed distance.
+const FAR: f64 = 1e6;
+
+/// The sharp core of a [`Convex`].
+#[derive(Debug, Clone)]
+enum Core {
+    /// A single point: the shape is a disk.
+    Point,
+    /// A segment, in the shape's local frame: the shape is a stadium.
+    Segment(Segment),
+    /// A box, in the shape's local frame.
+    Cuboid(Cuboid),
+}
+
+/// A convex shape in its local frame: the set of points within `radius` of a core.
+///
+/// Invariant: `radius >= 0`; the core is centered on the local origin and rotated by `angle`
+/// radians when placed in the world.
+#[derive(Debug, Clone)]
+pub struct Convex {
+    core: Core,
+    /// Rotation of the local frame relative to the world, radians.
+    angle: f64,
+    /// Inflation radius, meters.
+    radius: f64,
+}
+
+/// The signed distance between two shapes and the direction that separates them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SignedDistance {
+    /// Positive when apart, zero when touching, negative when penetrating (meters).
+    pub distance: f64,
+    /// Unit vector pointing from the second shape towards the first: moving the first shape
+    /// along it increases the distance.
+    pub normal: Vec2,
+}
+
+impl Convex {
+    /// A disk of the given radius.
+    pub fn disk(radius: f64) -> Self {
+        Self {
+            core: Core::Point,
+            angle: 0.0,
+            radius,
+        }
+    }
+
+    /// The shape of a rounded box, centered on the local origin.
+    pub fn rounded_box(b: &RoundedBox) -> Self {
+        let hx = (b.size[0] / 2.0 - b.radius).max(0.0);
+        let hy = (b.size[1] / 2.0 - b.radius).max(0.0);
+        let core = match (hx > DEGENERATE, hy > DEGENERATE) {
+            (false, false) => Core::Point,
+            (true, false) => Core::Segment(Segment::new(Vec2::new(-hx, 0.0), Vec2::new(hx, 0.0))),
+            (false, true) => Core::Segment(Segment::new(Vec2::new(0.0, -hy), Vec2::new(0.0, hy))),
+            (true, true) => Core::Cuboid(Cuboid::new(Vec2::new(hx, hy))),
+        };
+        Self {
+            core,
+            angle: b.angle,
+            radius: b.radius,
+        }
+    }
+
+    /// A segment between two points given relative to the local origin (a thin ray for line of
+    /// sight).
+    pub fn segment(a: Vec2, b: Vec2) -> Self {
+        Self {
+            core: Core::Segment(Segment::new(a, b)),
+            angle: 0.0,
+            radius: 0.0,
+        }
+    }
+
+    /// The inflation radius, meters.
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Radius of the smallest disk around the local origin that contains the shape.
+    pub fn bounding_radius(&self) -> f64 {
+        let core = match &self.core {
+            Core::Point => 0.0,
+            Core::Segment(s) => s.a.length().max(s.b.length()),
+            Core::Cuboid(c) => c.half_extents.length(),
+        };
+        core + self.radius
+    }
+
+    fn pose(&self, at: Vec2) -> Pose {
+        Pose::new(at, self.angle)
+    }
+
+    fn core_shape(&self) -> Option<&dyn Shape> {
+        match &self.core {
+            Core::Point => None,
+            Core::Segment(s) => Some(s),
+            Core::Cuboid(c) => Some(c),
+        }
+    }
+
+    /// Signed distance from point `p` to this shape placed at `at`, with the outward normal at
+    /// the nearest boundary point.
+    pub fn point_distance(&self, at: Vec2, p: Vec2) -> SignedDistance {
+        let (core, normal) = match self.core_shape() {
+            None => signed_from_delta(p - at, 0.0),
+            Some(shape) => {
+                let proj = shape.project_point(&self.pose(at), p, false);
+                let delta = p - proj.point;
+                let len = delta.length();
+                if proj.is_inside {
+                    let n = if len > 0.0 {
+                        -delta / len
+                    } else {
+                        fallback_normal(at, p)
+                    };
+                    (-len, n)
+                } else if len > 0.0 {
+                    (len, delta / len)
+                } else {
+                    (0.0, fallback_normal(at, p))
+                }
+            }
+        };
+        SignedDistance {
+            distance: core - self.radius,
+            normal,
+        }
+    }
+
+    /// Signed distance between `self` placed at `a_at` and `other` placed at `b_at`.
+    pub fn distance(&self, a_at: Vec2, other: &Convex, b_at: Vec2) -> SignedDistance {
+        let inflate = self.radius + other.radius;
+        let core = match (self.core_shape(), other.core_shape()) {
+            (None, None) => {
+                let (d, n) = signed_from_delta(a_at - b_at, 0.0);
+                SignedDistance {
+                    distance: d,
+                    normal: n,
+                }
+            }
+            (None, Some(_)) => other.core_only().point_distance(b_at, a_at),
+            (Some(_), None) => {
+                let sd = self.core_only().point_distance(a_at, b_at);
+                SignedDistance {
+                    distance: sd.distance,
+                    normal: -sd.normal,
+                }
+            }
+            (Some(s1), Some(s2)) => {
+                let c = query::contact(&self.pose(a_at), s1, &other.pose(b_at), s2, FAR);
+                match c {
+                    Ok(Some(c)) => SignedDistance {
+                        distance: c.dist,
+                        normal: -c.normal1,
+                    },
+                    // Polygon pairs are always supported and never farther than FAR in a
+                    // scene; fall back to the center distance rather than panic.
+                    _ => {
+                        let (d, n) = signed_from_delta(a_at - b_at, 0.0);
+                        SignedDistance {
+                            distance: d,
+                            normal: n,
+                        }
+                    }
+                }
+            }
+        };
+        SignedDistance {
+            distance: core.distance - inflate,
+            normal: core.normal,
+        }
+    }
+
+    fn core_only(&self) -> Convex {
+        Convex {
+            core: self.core.clone(),
+            angle: self.angle,
+            radius: 0.0,
+        }
+    }
+
+    /// A parry2d shape equal to this one (the core inflated), for callers that want parry's own
+    /// queries, e.g. ray casts or bounding volumes.
+    pub fn to_parry(&self) -> parry2d_f64::shape::SharedShape {
+        use parry2d_f64::shape::SharedShape;
+        match &self.core {
+            Core::Point => SharedShape::new(Ball::new(self.radius)),
+            Core::Segment(s) => SharedShape::capsule(s.a, s.b, self.radius),
+            Core::Cuboid(c) => {
+                SharedShape::round_cuboid(c.half_extents.x, c.half_extents.y, self.radius)
+            }
+        }
+    }
+}
+
+/// Signed distance and unit normal of a point at `delta` from a point core.
+fn signed_from_delta(delta: Vec2, radius: f64) -> (f64, Vec2) {
+    let len = delta.length();
+    let n = if len > 0.0 { delta / len } else { Vec2::X };
+    (len - radius, n)
+}
+
+fn fallback_normal(at: Vec2, p: Vec2) -> Vec2 {
+    let d = p - at;
+    if d.length() > 0.0 {
+        d.normalize()
+    } else {
+        Vec2::X
+    }
+}

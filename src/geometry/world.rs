@@ -1,0 +1,231 @@
+//! The collision world of one puzzle: static walls, the movable objects' shapes and the agent,
+//! built once, queried with the objects' current positions.
+
+use parry2d_f64::math::Vec2;
+
+use super::COLLISION_TOLERANCE;
+use super::shape::{Convex, SignedDistance};
+use crate::puzzle::Puzzle;
+
+/// What a query ran into.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Obstacle {
+    /// The wall with this index in [`Puzzle::walls`].
+    Wall(usize),
+    /// The movable object with this index in [`Puzzle::objects`].
+    Object(usize),
+    /// The agent's workspace limits.
+    Limits,
+}
+
+/// A grasp: object `object` is rigidly attached with its center at `agent + offset` (meters).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grasp {
+    pub object: usize,
+    pub offset: Vec2,
+}
+
+/// The shape that moves with the agent: the free disk, or the disk plus a carried object
+/// (a compound of two convex parts).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Mover {
+    Free,
+    Carry(Grasp),
+}
+
+impl Mover {
+    /// The carried object's index, if any.
+    pub fn carried(&self) -> Option<usize> {
+        match self {
+            Mover::Free => None,
+            Mover::Carry(g) => Some(g.object),
+        }
+    }
+}
+
+/// The nearest obstacle to a moving shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clearance {
+    /// Signed distance (meters) and the normal pointing from the obstacle to the mover.
+    pub sd: SignedDistance,
+    pub obstacle: Obstacle,
+    /// Whether the agent disk (`false`) or the carried object (`true`) is nearest.
+    pub carried_part: bool,
+}
+
+/// The collision world, built once per puzzle.
+#[derive(Debug, Clone)]
+pub struct World {
+    walls: Vec<Convex>,
+    wall_centers: Vec<Vec2>,
+    objects: Vec<Convex>,
+    agent: Convex,
+    limits: [f64; 4],
+}
+
+impl World {
+    /// Builds the shapes of `puzzle`. The puzzle need not be valid; queries on an invalid puzzle
+    /// return meaningless but finite-or-NaN numbers and never panic.
+    pub fn new(puzzle: &Puzzle) -> Self {
+        Self {
+            walls: puzzle
+                .walls
+                .iter()
+                .map(|w| Convex::rounded_box(&w.shape))
+                .collect(),
+            wall_centers: puzzle
+                .walls
+                .iter()
+                .map(|w| Vec2::from(w.shape.center))
+                .collect(),
+            objects: puzzle
+                .objects
+                .iter()
+                .map(|o| Convex::rounded_box(&o.shape))
+                .collect(),
+            agent: Convex::disk(puzzle.agent.radius),
+            limits: puzzle.agent.limits,
+        }
+    }
+
+    /// Number of movable objects.
+    pub fn object_count(&self) -> usize {
+        self.objects.len()
+    }
+
+    /// The agent disk's shape.
+    pub fn agent_shape(&self) -> &Convex {
+        &self.agent
+    }
+
+    /// The shape of object `i`, centered on its origin.
+    pub fn object_shape(&self, i: usize) -> &Convex {
+        &self.objects[i]
+    }
+
+    /// The walls' shapes and centers.
+    pub fn walls(&self) -> impl Iterator<Item = (&Convex, Vec2)> {
+        self.walls.iter().zip(self.wall_centers.iter().copied())
+    }
+
+    /// Whether the agent center `p` is inside the workspace limits.
+    pub fn within_limits(&self, p: Vec2) -> bool {
+        let [x0, x1, y0, y1] = self.limits;
+        p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1
+    }
+
+    /// The moving parts of `mover` with the agent at `p`: (shape, position, is carried part).
+    pub fn parts(&self, mover: Mover, p: Vec2) -> impl Iterator<Item = (&Convex, Vec2, bool)> {
+        let carried = match mover {
+            Mover::Free => None,
+            Mover::Carry(g) => self.objects.get(g.object).map(|s| (s, p + g.offset, true)),
+        };
+        std::iter::once((&self.agent, p, false)).chain(carried)
+    }
+
+    /// Every obstacle the mover can hit, with its shape and position: all walls and every object
+    /// but the carried one, at `objects` (one position per object).
+    pub fn obstacles<'a>(
+        &'a self,
+        objects: &'a [Vec2],
+        mover: Mover,
+    ) -> impl Iterator<Item = (Obstacle, &'a Convex, Vec2)> + 'a {
+        let carried = mover.carried();
+        let walls = self
+            .walls()
+            .enumerate()
+            .map(|(i, (s, c))| (Obstacle::Wall(i), s, c));
+        let objs = self
+            .objects
+            .iter()
+            .zip(objects.iter().copied())
+            .enumerate()
+            .filter(move |(i, _)| Some(*i) != carried)
+            .map(|(i, (s, c))| (Obstacle::Object(i), s, c));
+        walls.chain(objs)
+    }
+
+    /// The nearest obstacle to the mover with the agent at `p` (limits not included). `None` when
+    /// the scene has no obstacle at all.
+    pub fn clearance(&self, objects: &[Vec2], mover: Mover, p: Vec2) -> Option<Clearance> {
+        let mut best: Option<Clearance> = None;
+        for (part, at, carried_part) in self.parts(mover, p) {
+            for (obstacle, shape, c) in self.obstacles(objects, mover) {
+                let sd = part.distance(at, shape, c);
+                if best.is_none_or(|b| sd.distance < b.sd.distance) {
+                    best = Some(Clearance {
+                        sd,
+                        obstacle,
+                        carried_part,
+                    });
+                }
+            }
+        }
+        best
+    }
+
+    /// The first obstacle the mover penetrates by more than [`COLLISION_TOLERANCE`] with the agent
+    /// at `p`, or [`Obstacle::Limits`] when `p` is outside the workspace; `None` when free.
+    pub fn collision(&self, objects: &[Vec2], mover: Mover, p: Vec2) -> Option<Obstacle> {
+        if !self.within_limits(p) {
+            return Some(Obstacle::Limits);
+        }
+        for (part, at, _) in self.parts(mover, p) {
+            let reach = part.bounding_radius();
+            for (obstacle, shape, c) in self.obstacles(objects, mover) {
+                // Cheap reject: the bounding disks are apart.
+                if (at - c).length() > reach + shape.bounding_radius() {
+                    continue;
+                }
+                if part.distance(at, shape, c).distance < -COLLISION_TOLERANCE {
+                    return Some(obstacle);
+                }
+            }
+        }
+        None
+    }
+
+    /// Signed distance between the agent disk at `p` and object `i` at `at`; the agent can pick
+    /// the object when this is within [`COLLISION_TOLERANCE`] of zero.
+    pub fn touch_distance(&self, p: Vec2, i: usize, at: Vec2) -> SignedDistance {
+        self.agent.distance(p, &self.objects[i], at)
+    }
+
+    /// Whether the agent at `p` touches object `i` at `at` (|distance| within the tolerance).
+    pub fn touches(&self, p: Vec2, i: usize, at: Vec2) -> bool {
+        self.touch_distance(p, i, at).distance.abs() <= COLLISION_TOLERANCE
+    }
+
+    /// Line of sight from `a` to `b` (the paper's v_o, v_g): the segment penetrates no wall and no
+    /// object other than those in `ignore` by more than the tolerance.
+    pub fn line_of_sight(&self, objects: &[Vec2], a: Vec2, b: Vec2, ignore: &[usize]) -> bool {
+        let ray = Convex::segment(Vec2::ZERO, b - a);
+        let len = (b - a).length();
+        self.obstacles(objects, Mover::Free)
+            .filter(|(o, _, _)| !matches!(o, Obstacle::Object(i) if ignore.contains(i)))
+            .all(|(_, shape, c)| {
+                // Reject: the obstacle's bounding disk is far from the segment's.
+                let mid = a + (b - a) / 2.0;
+                if (mid - c).length() > len / 2.0 + shape.bounding_radius() + 1e-9 {
+                    return true;
+                }
+                ray.distance(a, shape, c).distance >= -COLLISION_TOLERANCE
+            })
+    }
+
+    /// Object `i`'s collision with walls and other objects at `objects`: the first obstacle it
+    /// penetrates by more than the tolerance.
+    pub fn object_collision(&self, objects: &[Vec2], i: usize) -> Option<Obstacle> {
+        let me = &self.objects[i];
+        let at = objects[i];
+        self.obstacles(
+            objects,
+            Mover::Carry(Grasp {
+                object: i,
+                offset: Vec2::ZERO,
+            }),
+        )
+        .find(|(_, shape, c)| me.distance(at, shape, *c).distance < -COLLISION_TOLERANCE)
+        .map(|(o, _, _)| o)
+    }
+}

@@ -1,0 +1,127 @@
+//! Plans: what the agent does, as a sequence of free moves and carries, their JSON file format
+//! (docs/plan-format.md) and the independent validator.
+
+mod validate;
+
+pub use validate::{POSITION_EPS, PlanError, PlanFailure, PlanSummary, validate};
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::puzzle::LoadError;
+
+/// The plan file format version this build reads and writes.
+pub const PLAN_FORMAT_VERSION: u32 = 1;
+
+/// One piece of a plan: a polyline of agent positions (meters), moving free or carrying.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+pub enum Segment {
+    /// The agent moves alone.
+    Move { path: Vec<[f64; 2]> },
+    /// The agent picks `object` at the path's first point, carries it with its center at
+    /// `agent + grasp` along the path, and places it at the path's last point.
+    Carry {
+        object: String,
+        grasp: [f64; 2],
+        path: Vec<[f64; 2]>,
+    },
+}
+
+impl Segment {
+    /// The agent's path.
+    pub fn path(&self) -> &[[f64; 2]] {
+        match self {
+            Segment::Move { path } | Segment::Carry { path, .. } => path,
+        }
+    }
+
+    /// The path's length, meters.
+    pub fn length(&self) -> f64 {
+        self.path()
+            .windows(2)
+            .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
+            .sum()
+    }
+}
+
+/// A plan for one puzzle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Plan {
+    /// Always [`PLAN_FORMAT_VERSION`].
+    pub format: u32,
+    /// The puzzle's name, for people reading the file; the validator does not rely on it.
+    #[serde(default)]
+    pub puzzle: String,
+    pub segments: Vec<Segment>,
+}
+
+impl Plan {
+    /// An empty plan for the puzzle called `puzzle`.
+    pub fn new(puzzle: impl Into<String>) -> Self {
+        Self {
+            format: PLAN_FORMAT_VERSION,
+            puzzle: puzzle.into(),
+            segments: Vec::new(),
+        }
+    }
+
+    /// Total agent path length, meters.
+    pub fn length(&self) -> f64 {
+        self.segments.iter().map(Segment::length).sum()
+    }
+
+    /// Number of carries (pick-place actions).
+    pub fn carries(&self) -> usize {
+        self.segments
+            .iter()
+            .filter(|s| matches!(s, Segment::Carry { .. }))
+            .count()
+    }
+
+    /// Parses plan JSON; `path` is used in error messages only.
+    pub fn from_json_str(text: &str, path: &Path) -> Result<Plan, LoadError> {
+        let plan: Plan = serde_json::from_str(text).map_err(|e| LoadError {
+            path: path.to_path_buf(),
+            line: Some(e.line()),
+            column: Some(e.column()),
+            field: None,
+            message: e.to_string(),
+        })?;
+        if plan.format != PLAN_FORMAT_VERSION {
+            return Err(LoadError {
+                path: path.to_path_buf(),
+                line: None,
+                column: None,
+                field: Some("format".into()),
+                message: format!(
+                    "unsupported plan format {}: this build reads format {PLAN_FORMAT_VERSION}",
+                    plan.format
+                ),
+            });
+        }
+        Ok(plan)
+    }
+
+    /// Reads a plan file.
+    pub fn load(path: &Path) -> Result<Plan, LoadError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| LoadError::file(path, format!("cannot read: {e}")))?;
+        Self::from_json_str(&text, path)
+    }
+
+    /// The plan as pretty JSON.
+    pub fn to_json_string(&self) -> String {
+        // Serialising plain data with finite or non-finite floats cannot fail: serde_json writes
+        // non-finite numbers as null.
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// Writes the plan as JSON, atomically.
+    pub fn save(&self, path: &Path) -> Result<(), LoadError> {
+        crate::fsutil::write_atomic(path, self.to_json_string().as_bytes())
+            .map_err(|e| LoadError::file(path, format!("cannot write: {e}")))
+    }
+}

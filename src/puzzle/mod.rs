@@ -1,0 +1,81 @@
+//! Puzzles: the model, its validation and its files (native TOML, RAI `.g` import/export).
+
+mod error;
+mod model;
+pub mod rai;
+mod toml_format;
+mod validate;
+
+pub use error::{LoadError, line_column};
+pub use model::{Agent, Color, GoalRegion, HumSubgoal, Object, Puzzle, RoundedBox, Wall};
+pub use toml_format::{
+    FORMAT_VERSION, GOAL_OBJECT_COLOR, OBJECT_COLOR, WALL_COLOR, from_toml_str, to_toml_string,
+};
+pub use validate::ModelError;
+
+use std::path::Path;
+
+/// The file formats a puzzle can be read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// The native format (`.toml`).
+    Toml,
+    /// RAI's graph format (`.g`), imported.
+    Rai,
+}
+
+impl Format {
+    /// The format of a path, by its extension.
+    pub fn of(path: &Path) -> Result<Format, LoadError> {
+        match path.extension().and_then(|e| e.to_str()) {
+            Some("toml") => Ok(Format::Toml),
+            Some("g") => Ok(Format::Rai),
+            _ => Err(LoadError::file(
+                path,
+                "unknown puzzle file type: expected a .toml or .g file",
+            )),
+        }
+    }
+}
+
+/// A loaded puzzle and what was tolerated while reading it.
+#[derive(Debug, Clone)]
+pub struct Loaded {
+    pub puzzle: Puzzle,
+    pub warnings: Vec<String>,
+}
+
+/// Loads and validates a puzzle from a `.toml` or `.g` file.
+pub fn load(path: &Path) -> Result<Loaded, LoadError> {
+    match Format::of(path)? {
+        Format::Toml => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| LoadError::file(path, format!("cannot read: {e}")))?;
+            Ok(Loaded {
+                puzzle: from_toml_str(&text, path)?,
+                warnings: Vec::new(),
+            })
+        }
+        Format::Rai => {
+            let imported = rai::import_file(path)?;
+            Ok(Loaded {
+                puzzle: imported.puzzle,
+                warnings: imported.warnings,
+            })
+        }
+    }
+}
+
+/// Saves a puzzle as TOML (atomically: a temporary file beside it, then a rename).
+pub fn save_toml(puzzle: &Puzzle, path: &Path) -> Result<(), LoadError> {
+    let text = to_toml_string(puzzle)
+        .map_err(|e| LoadError::file(path, format!("cannot write as TOML: {e}")))?;
+    crate::fsutil::write_atomic(path, text.as_bytes())
+        .map_err(|e| LoadError::file(path, format!("cannot write: {e}")))
+}
+
+/// Saves a puzzle as a RAI `.g` scene (atomically).
+pub fn save_g(puzzle: &Puzzle, path: &Path) -> Result<(), LoadError> {
+    crate::fsutil::write_atomic(path, rai::to_g_string(puzzle).as_bytes())
+        .map_err(|e| LoadError::file(path, format!("cannot write: {e}")))
+}
