@@ -317,35 +317,36 @@ fn span_of(doc: &DeTable, path: &str) -> Option<std::ops::Range<usize>> {
     current.map(|c| c.span())
 }
 
-/// The path of the innermost value whose span contains byte `offset`.
+/// The path of the innermost key or value whose span contains byte `offset`.
 fn field_at(doc: &DeTable, offset: usize) -> Option<String> {
-    fn walk(v: &Spanned<DeValue>, offset: usize, path: String) -> String {
-        match v.get_ref() {
-            DeValue::Table(t) => t
-                .iter()
-                .find(|(_, v)| v.span().contains(&offset))
-                .map_or(path.clone(), |(k, v)| {
-                    walk(v, offset, join(&path, k.get_ref()))
-                }),
-            DeValue::Array(a) => a
-                .iter()
-                .enumerate()
-                .find(|(_, v)| v.span().contains(&offset))
-                .map_or(path.clone(), |(i, v)| {
-                    walk(v, offset, format!("{path}[{i}]"))
-                }),
-            _ => path,
+    // Table spans need not cover their bodies (a `[table]` header), so search every node and
+    // keep the smallest span that contains the offset.
+    fn visit(v: &DeValue, path: &str, offset: usize, best: &mut Option<(usize, String)>) {
+        match v {
+            DeValue::Table(t) => {
+                for (k, child) in t.iter() {
+                    let p = if path.is_empty() { k.get_ref().to_string() } else { format!("{path}.{}", k.get_ref()) };
+                    consider(best, offset, k.span(), &p);
+                    consider(best, offset, child.span(), &p);
+                    visit(child.get_ref(), &p, offset, best);
+                }
+            }
+            DeValue::Array(a) => {
+                for (i, child) in a.iter().enumerate() {
+                    let p = format!("{path}[{i}]");
+                    consider(best, offset, child.span(), &p);
+                    visit(child.get_ref(), &p, offset, best);
+                }
+            }
+            _ => {}
         }
     }
-    fn join(path: &str, key: &str) -> String {
-        if path.is_empty() {
-            key.to_string()
-        } else {
-            format!("{path}.{key}")
+    fn consider(best: &mut Option<(usize, String)>, offset: usize, span: std::ops::Range<usize>, p: &str) {
+        if span.contains(&offset) && best.as_ref().is_none_or(|(len, _)| span.len() < *len) {
+            *best = Some((span.len(), p.to_string()));
         }
     }
-    let (k, v) = doc
-        .iter()
-        .find(|(k, v)| v.span().contains(&offset) || k.span().contains(&offset))?;
-    Some(walk(v, offset, k.get_ref().to_string()))
+    let mut best = None;
+    visit(&DeValue::Table(doc.clone()), "", offset, &mut best);
+    best.map(|(_, p)| p)
 }
