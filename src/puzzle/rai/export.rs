@@ -196,3 +196,22 @@ pub fn to_g_string(p: &Puzzle) -> String {
     );
     out
 }
+
+/// The floor under everything: the bounding box of the walls, objects, goal and agent start
+/// (the floor is a support surface only; the importer ignores it).
+fn floor_extent(p: &Puzzle) -> ([f64; 2], [f64; 2]) {
+    let mut lo = p.agent.start;
+    let mut hi = p.agent.start;
+    let mut grow = |c: [f64; 2], half: f64| {
+        for k in 0..2 {
+            lo[k] = lo[k].min(c[k] - half);
+            hi[k] = hi[k].max(c[k] + half);
+        }
+    };
+    let half = |b: &RoundedBox| b.size[0].hypot(b.size[1]) / 2.0;
+    p.walls.iter().for_each(|w| grow(w.shape.center, half(&w.shape)));
+    p.objects.iter().for_each(|o| grow(o.shape.center, half(&o.shape)));
+    grow(p.goal.center, p.goal.size[0].hypot(p.goal.size[1]) / 2.0);
+    let center = [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0];
+    (center, [hi[0] - lo[0], hi[1] - lo[1]])
+}
