@@ -110,9 +110,13 @@ pub fn to_g_string(p: &Puzzle) -> String {
         "world {{ X:[0 0 0.1], subgoal_name:{}{desc} }}",
         quoted(&p.name)
     );
+    let (center, size) = floor_extent(p);
     let _ = writeln!(
         out,
-        "floor (world) {{ shape:ssBox, Q:[0 0 -0.05], size:[4.1 4.1 0.1 0.04], color:[0.7686 0.6863 0.6471], contact:1, logical:{{ table }} }}"
+        "floor (world) {{ shape:ssBox, Q:{}, size:[{} {} 0.1 0.04], color:[0.7686 0.6863 0.6471], contact:1, logical:{{ table }} }}",
+        arr(&[center[0], center[1], -0.05]),
+        num(size[0]),
+        num(size[1])
     );
     let _ = writeln!(out);
 
