@@ -206,16 +206,22 @@ pub fn to_g_string(p: &Puzzle) -> String {
 fn floor_extent(p: &Puzzle) -> ([f64; 2], [f64; 2]) {
     let mut lo = p.agent.start;
     let mut hi = p.agent.start;
-    let mut grow = |c: [f64; 2], half: f64| {
+    // Grows the box by a rotated rectangle's axis-aligned bounds.
+    let mut grow = |c: [f64; 2], size: [f64; 2], angle: f64| {
+        let (s, co) = angle.sin_cos();
+        let half = [
+            (co.abs() * size[0] + s.abs() * size[1]) / 2.0,
+            (s.abs() * size[0] + co.abs() * size[1]) / 2.0,
+        ];
         for k in 0..2 {
-            lo[k] = lo[k].min(c[k] - half);
-            hi[k] = hi[k].max(c[k] + half);
+            lo[k] = lo[k].min(c[k] - half[k]);
+            hi[k] = hi[k].max(c[k] + half[k]);
         }
     };
-    let half = |b: &RoundedBox| b.size[0].hypot(b.size[1]) / 2.0;
-    p.walls.iter().for_each(|w| grow(w.shape.center, half(&w.shape)));
-    p.objects.iter().for_each(|o| grow(o.shape.center, half(&o.shape)));
-    grow(p.goal.center, p.goal.size[0].hypot(p.goal.size[1]) / 2.0);
+    for b in p.walls.iter().map(|w| &w.shape).chain(p.objects.iter().map(|o| &o.shape)) {
+        grow(b.center, b.size, b.angle);
+    }
+    grow(p.goal.center, p.goal.size, p.goal.angle);
     let center = [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0];
     (center, [hi[0] - lo[0], hi[1] - lo[1]])
 }
