@@ -1,6 +1,6 @@
 //! The collision geometry against distances worked out by hand.
 
-use subgoal::geometry::{Convex, Grasp, Mover, Obstacle, Vec2, World, COLLISION_TOLERANCE};
+use subgoal::geometry::{COLLISION_TOLERANCE, Convex, Grasp, Mover, Obstacle, Vec2, World};
 use subgoal::puzzle::{Agent, GoalRegion, Object, Puzzle, RoundedBox, Wall};
 
 fn close(a: f64, b: f64) -> bool {
@@ -21,13 +21,19 @@ fn disk_to_rounded_box_face_corner_and_inside() {
     assert!((d.normal - Vec2::X).length() < 1e-9);
     // Diagonal from the rounded corner: core corner (0.4, 0.2), corner radius 0.1.
     let p = Vec2::new(0.4, 0.2) + Vec2::new(1.0, 1.0).normalize() * 0.5;
-    assert!(close(disk.distance(p, &b, Vec2::ZERO).distance, 0.5 - 0.1 - 0.2));
+    assert!(close(
+        disk.distance(p, &b, Vec2::ZERO).distance,
+        0.5 - 0.1 - 0.2
+    ));
     // Penetrating by 0.05 through the top face (y = 0.3).
     let d = disk.distance(Vec2::new(0.0, 0.45), &b, Vec2::ZERO);
     assert!(close(d.distance, -0.05), "{d:?}");
     assert!((d.normal - Vec2::Y).length() < 1e-9);
     // Center deep inside the box core.
-    assert!(close(disk.distance(Vec2::new(0.1, 0.1), &b, Vec2::ZERO).distance, -(0.1 + 0.1 + 0.2)));
+    assert!(close(
+        disk.distance(Vec2::new(0.1, 0.1), &b, Vec2::ZERO).distance,
+        -(0.1 + 0.1 + 0.2)
+    ));
 }
 
 #[test]
@@ -35,14 +41,23 @@ fn box_to_box_apart_and_overlapping() {
     let a = Convex::rounded_box(&rb([0.0, 0.0], [0.3, 0.3], 0.02));
     let b = Convex::rounded_box(&rb([0.0, 0.0], [1.0, 0.2], 0.0));
     // Side by side along x: faces at 0.15 and 0.5 from their centers.
-    assert!(close(a.distance(Vec2::ZERO, &b, Vec2::new(1.0, 0.0)).distance, 1.0 - 0.15 - 0.5));
+    assert!(close(
+        a.distance(Vec2::ZERO, &b, Vec2::new(1.0, 0.0)).distance,
+        1.0 - 0.15 - 0.5
+    ));
     // Overlapping by 0.03 along y: |dy| = 0.15 + 0.1 - 0.03.
-    assert!(close(a.distance(Vec2::ZERO, &b, Vec2::new(0.0, 0.22)).distance, -0.03));
+    assert!(close(
+        a.distance(Vec2::ZERO, &b, Vec2::new(0.0, 0.22)).distance,
+        -0.03
+    ));
     // Rotated by 90 degrees, the long box is tall: face at 0.1 along x.
     let mut tall = rb([0.0, 0.0], [1.0, 0.2], 0.0);
     tall.angle = std::f64::consts::FRAC_PI_2;
     let t = Convex::rounded_box(&tall);
-    assert!(close(a.distance(Vec2::ZERO, &t, Vec2::new(0.5, 0.0)).distance, 0.5 - 0.15 - 0.1));
+    assert!(close(
+        a.distance(Vec2::ZERO, &t, Vec2::new(0.5, 0.0)).distance,
+        0.5 - 0.15 - 0.1
+    ));
 }
 
 fn corridor() -> Puzzle {
@@ -55,10 +70,23 @@ fn corridor() -> Puzzle {
     Puzzle {
         name: "corridor".into(),
         description: String::new(),
-        agent: Agent { radius: 0.2, start: [-1.0, 0.0], limits: [-2.0, 2.0, -2.0, 2.0] },
-        goal: GoalRegion { center: [1.5, 1.5], size: [0.3, 0.3], angle: 0.0 },
+        agent: Agent {
+            radius: 0.2,
+            start: [-1.0, 0.0],
+            limits: [-2.0, 2.0, -2.0, 2.0],
+        },
+        goal: GoalRegion {
+            center: [1.5, 1.5],
+            size: [0.3, 0.3],
+            angle: 0.0,
+        },
         walls: vec![wall("low", -0.7), wall("high", 0.7)],
-        objects: vec![Object { name: "cube".into(), shape: rb([1.0, -1.0], [0.3, 0.3], 0.02), color: [0.0, 0.0, 1.0], goal: true }],
+        objects: vec![Object {
+            name: "cube".into(),
+            shape: rb([1.0, -1.0], [0.3, 0.3], 0.02),
+            color: [0.0, 0.0, 1.0],
+            goal: true,
+        }],
         hum_subgoals: vec![],
     }
 }
@@ -69,14 +97,39 @@ fn agent_passes_a_gap_exactly_its_width_but_not_off_center() {
     let w = World::new(&p);
     let objs = [Vec2::new(1.0, -1.0)];
     assert_eq!(w.collision(&objs, Mover::Free, Vec2::new(0.0, 0.0)), None);
-    assert!(w.sweep_penetration(&objs, Mover::Free, Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0)).is_none());
+    assert!(
+        w.sweep_penetration(
+            &objs,
+            Mover::Free,
+            Vec2::new(-1.0, 0.0),
+            Vec2::new(1.0, 0.0)
+        )
+        .is_none()
+    );
     // 0.5 mm off center penetrates the lower wall beyond the tolerance.
-    assert_eq!(w.collision(&objs, Mover::Free, Vec2::new(0.0, -0.0005)), Some(Obstacle::Wall(0)));
-    let hit = w.sweep_penetration(&objs, Mover::Free, Vec2::new(-1.0, -0.0005), Vec2::new(1.0, -0.0005)).expect("must hit");
+    assert_eq!(
+        w.collision(&objs, Mover::Free, Vec2::new(0.0, -0.0005)),
+        Some(Obstacle::Wall(0))
+    );
+    let hit = w
+        .sweep_penetration(
+            &objs,
+            Mover::Free,
+            Vec2::new(-1.0, -0.0005),
+            Vec2::new(1.0, -0.0005),
+        )
+        .expect("must hit");
     assert_eq!(hit.obstacle, Obstacle::Wall(0));
     assert!((hit.distance + 0.0005).abs() < 1e-6, "{hit:?}");
     // Within the tolerance still counts as touching.
-    assert_eq!(w.collision(&objs, Mover::Free, Vec2::new(0.0, 0.5 * COLLISION_TOLERANCE)), None);
+    assert_eq!(
+        w.collision(
+            &objs,
+            Mover::Free,
+            Vec2::new(0.0, 0.5 * COLLISION_TOLERANCE)
+        ),
+        None
+    );
 }
 
 #[test]
@@ -94,7 +147,9 @@ fn sweep_finds_a_corner_cut_between_far_apart_vertices() {
     let b = corner + n * 0.1995 + dir * 0.8;
     assert_eq!(w.collision(&objs, Mover::Free, a), None);
     assert_eq!(w.collision(&objs, Mover::Free, b), None);
-    let hit = w.sweep_penetration(&objs, Mover::Free, a, b).expect("the corner is cut");
+    let hit = w
+        .sweep_penetration(&objs, Mover::Free, a, b)
+        .expect("the corner is cut");
     assert_eq!(hit.obstacle, Obstacle::Wall(1));
     assert!((hit.distance + 0.0005).abs() < 1e-6, "{hit:?}");
     assert!((hit.at - (corner + n * 0.1995)).length() < 1e-4, "{hit:?}");
@@ -111,12 +166,23 @@ fn carried_object_is_part_of_the_mover() {
     let objs = [cube_at];
     let agent = Vec2::new(-0.9, 0.0);
     assert!(w.touches(agent, 0, cube_at));
-    let grasp = Mover::Carry(Grasp { object: 0, offset: cube_at - agent });
+    let grasp = Mover::Carry(Grasp {
+        object: 0,
+        offset: cube_at - agent,
+    });
     // Cube ahead, level with the agent: the 0.3 cube and the 0.4 agent both fit the gap.
-    assert!(w.sweep_penetration(&objs, grasp, agent, Vec2::new(1.0, 0.0)).is_none());
+    assert!(
+        w.sweep_penetration(&objs, grasp, agent, Vec2::new(1.0, 0.0))
+            .is_none()
+    );
     // Cube carried above the agent (stacked across the gap): it hits the upper wall.
-    let above = Mover::Carry(Grasp { object: 0, offset: Vec2::new(0.0, 0.35) });
-    let hit = w.sweep_penetration(&objs, above, Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0)).expect("hits");
+    let above = Mover::Carry(Grasp {
+        object: 0,
+        offset: Vec2::new(0.0, 0.35),
+    });
+    let hit = w
+        .sweep_penetration(&objs, above, Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0))
+        .expect("hits");
     assert!(hit.carried_part);
     assert_eq!(hit.obstacle, Obstacle::Wall(1));
 }
@@ -130,7 +196,9 @@ fn line_of_sight_is_blocked_by_walls_and_objects_but_not_ignored_ones() {
     assert!(!w.line_of_sight(&objs, Vec2::new(-1.0, 0.7), Vec2::new(1.0, 0.7), &[]));
     assert!(!w.line_of_sight(&objs, Vec2::new(-1.0, -1.5), Vec2::new(1.0, -1.5), &[]));
     assert!(w.line_of_sight(&objs, Vec2::new(-1.0, -1.5), Vec2::new(1.0, -1.5), &[0]));
-    let c = w.clearance(&objs, Mover::Free, Vec2::new(-1.0, 0.0)).expect("has obstacles");
+    let c = w
+        .clearance(&objs, Mover::Free, Vec2::new(-1.0, 0.0))
+        .expect("has obstacles");
     // Nearest is the lower wall's corner (-0.1, -0.2).
     assert!(close(c.sd.distance, 0.85f64.sqrt() - 0.2), "{c:?}");
     assert_eq!(c.obstacle, Obstacle::Wall(0));

@@ -4,18 +4,24 @@ mod common;
 
 use std::path::Path;
 
-use subgoal::puzzle::{self, rai, HumSubgoal, Puzzle};
+use subgoal::puzzle::{self, HumSubgoal, Puzzle, rai};
 
 fn toml_roundtrip(p: &Puzzle, what: &str) {
     let text = puzzle::to_toml_string(p).expect("writes");
-    let back = puzzle::from_toml_str(&text, Path::new("roundtrip.toml")).unwrap_or_else(|e| panic!("{what}: {e}\n{text}"));
+    let back = puzzle::from_toml_str(&text, Path::new("roundtrip.toml"))
+        .unwrap_or_else(|e| panic!("{what}: {e}\n{text}"));
     assert_eq!(&back, p, "{what}: TOML load(save(p)) != p");
-    assert_eq!(puzzle::to_toml_string(&back).expect("writes"), text, "{what}: saving twice differs");
+    assert_eq!(
+        puzzle::to_toml_string(&back).expect("writes"),
+        text,
+        "{what}: saving twice differs"
+    );
 }
 
 fn g_roundtrip(p: &Puzzle, what: &str) -> Puzzle {
     let text = rai::to_g_string(p);
-    let back = rai::import_str(&text, Path::new("roundtrip.g")).unwrap_or_else(|e| panic!("{what}: {e}\n{text}"));
+    let back = rai::import_str(&text, Path::new("roundtrip.g"))
+        .unwrap_or_else(|e| panic!("{what}: {e}\n{text}"));
     assert!(back.warnings.is_empty(), "{what}: {:?}", back.warnings);
     back.puzzle
 }
@@ -29,7 +35,11 @@ fn own_puzzles_roundtrip_through_toml_and_g() {
         let p = puzzle::load(&f).unwrap_or_else(|e| panic!("{e}")).puzzle;
         // The files in puzzles/ are kept in canonical form.
         let on_disk = std::fs::read_to_string(&f).expect("reads");
-        assert_eq!(puzzle::to_toml_string(&p).expect("writes"), on_disk, "{what} is not canonical: re-save it");
+        assert_eq!(
+            puzzle::to_toml_string(&p).expect("writes"),
+            on_disk,
+            "{what} is not canonical: re-save it"
+        );
         toml_roundtrip(&p, &what);
         assert_eq!(g_roundtrip(&p, &what), p, "{what}: .g export then import");
     }
@@ -37,7 +47,9 @@ fn own_puzzles_roundtrip_through_toml_and_g() {
 
 #[test]
 fn benchmark_scenes_roundtrip_through_toml_and_g() {
-    let Some(dir) = common::benchmarks() else { return };
+    let Some(dir) = common::benchmarks() else {
+        return;
+    };
     for f in common::scenes(&dir) {
         let what = f.display().to_string();
         let p = puzzle::load(&f).unwrap_or_else(|e| panic!("{e}")).puzzle;
@@ -48,7 +60,9 @@ fn benchmark_scenes_roundtrip_through_toml_and_g() {
 
 #[test]
 fn awkward_names_rotations_and_tied_subgoals_survive_g_export() {
-    let mut p = puzzle::load(&common::own("walled-goal")).expect("loads").puzzle;
+    let mut p = puzzle::load(&common::own("walled-goal"))
+        .expect("loads")
+        .puzzle;
     // A non-goal object called "obj" (the goal object's frame name in .g), a wall called
     // "floor" (a support surface in .g), names with spaces and quotes, a rotated wall, a
     // subgoal tied to an object and a multi-line description.
@@ -59,19 +73,38 @@ fn awkward_names_rotations_and_tied_subgoals_survive_g_export() {
     p.walls[2].name = "north wall".into();
     p.walls.push(subgoal::puzzle::Wall {
         name: "tilted".into(),
-        shape: subgoal::puzzle::RoundedBox { center: [0.5, 0.5], size: [0.6, 0.1], radius: 0.01, angle: 0.7 },
+        shape: subgoal::puzzle::RoundedBox {
+            center: [0.5, 0.5],
+            size: [0.6, 0.1],
+            radius: 0.01,
+            angle: 0.7,
+        },
         color: [0.2, 0.3, 0.4],
     });
     p.hum_subgoals = vec![
-        HumSubgoal { position: [0.3, -0.4], object: Some("cube".into()) },
-        HumSubgoal { position: [-0.5, 0.25], object: None },
+        HumSubgoal {
+            position: [0.3, -0.4],
+            object: Some("cube".into()),
+        },
+        HumSubgoal {
+            position: [-0.5, 0.25],
+            object: None,
+        },
     ];
     p.description = "line one\nline 'two' with \\ backslash".into();
     p.validate().expect("still valid");
     toml_roundtrip(&p, "edited");
     let back = g_roundtrip(&p, "edited");
-    let tilted = back.walls.iter().find(|w| w.name == "tilted").expect("tilted wall");
-    assert!((tilted.shape.angle - 0.7).abs() < 1e-12, "{}", tilted.shape.angle);
+    let tilted = back
+        .walls
+        .iter()
+        .find(|w| w.name == "tilted")
+        .expect("tilted wall");
+    assert!(
+        (tilted.shape.angle - 0.7).abs() < 1e-12,
+        "{}",
+        tilted.shape.angle
+    );
     // Apart from the angle's last bits, the puzzle is the same.
     let mut expect = p.clone();
     expect.walls.last_mut().expect("has walls").shape.angle = tilted.shape.angle;

@@ -325,7 +325,11 @@ fn field_at(doc: &DeTable, offset: usize) -> Option<String> {
         match v {
             DeValue::Table(t) => {
                 for (k, child) in t.iter() {
-                    let p = if path.is_empty() { k.get_ref().to_string() } else { format!("{path}.{}", k.get_ref()) };
+                    let p = if path.is_empty() {
+                        k.get_ref().to_string()
+                    } else {
+                        format!("{path}.{}", k.get_ref())
+                    };
                     consider(best, offset, k.span(), &p);
                     consider(best, offset, child.span(), &p);
                     visit(child.get_ref(), &p, offset, best);
@@ -341,7 +345,12 @@ fn field_at(doc: &DeTable, offset: usize) -> Option<String> {
             _ => {}
         }
     }
-    fn consider(best: &mut Option<(usize, String)>, offset: usize, span: std::ops::Range<usize>, p: &str) {
+    fn consider(
+        best: &mut Option<(usize, String)>,
+        offset: usize,
+        span: std::ops::Range<usize>,
+        p: &str,
+    ) {
         if span.contains(&offset) && best.as_ref().is_none_or(|(len, _)| span.len() < *len) {
             *best = Some((span.len(), p.to_string()));
         }

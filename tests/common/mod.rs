@@ -19,8 +19,15 @@ pub fn benchmarks() -> Option<PathBuf> {
         return Some(dir);
     }
     let required = std::env::var(REQUIRE_ENV).is_ok_and(|v| v == "1");
-    assert!(!required, "benchmark folder {} not found and {REQUIRE_ENV}=1", dir.display());
-    eprintln!("skipping: benchmark folder {} not found (set {BENCHMARKS_ENV})", dir.display());
+    assert!(
+        !required,
+        "benchmark folder {} not found and {REQUIRE_ENV}=1",
+        dir.display()
+    );
+    eprintln!(
+        "skipping: benchmark folder {} not found (set {BENCHMARKS_ENV})",
+        dir.display()
+    );
     None
 }
 
@@ -31,7 +38,10 @@ pub fn scenes(dir: &Path) -> Vec<PathBuf> {
         if let Ok(rd) = std::fs::read_dir(dir.join(sub)) {
             for e in rd.flatten() {
                 let p = e.path();
-                let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let name = p
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default();
                 // base-walls-min.g is an include, not a scene.
                 if name.ends_with(".g") && name != "base-walls-min.g" {
                     out.push(p);
@@ -45,17 +55,20 @@ pub fn scenes(dir: &Path) -> Vec<PathBuf> {
 
 /// The project's own puzzles.
 pub fn own_puzzles() -> Vec<PathBuf> {
-    let mut out: Vec<PathBuf> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("puzzles"))
-        .expect("puzzles/ exists")
-        .flatten()
-        .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
+    let mut out: Vec<PathBuf> =
+        std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("puzzles"))
+            .expect("puzzles/ exists")
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .collect();
     out.sort();
     out
 }
 
 /// A puzzle of the project by file stem.
 pub fn own(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("puzzles").join(format!("{name}.toml"))
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("puzzles")
+        .join(format!("{name}.toml"))
 }

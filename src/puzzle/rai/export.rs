@@ -218,7 +218,12 @@ fn floor_extent(p: &Puzzle) -> ([f64; 2], [f64; 2]) {
             hi[k] = hi[k].max(c[k] + half[k]);
         }
     };
-    for b in p.walls.iter().map(|w| &w.shape).chain(p.objects.iter().map(|o| &o.shape)) {
+    for b in p
+        .walls
+        .iter()
+        .map(|w| &w.shape)
+        .chain(p.objects.iter().map(|o| &o.shape))
+    {
         grow(b.center, b.size, b.angle);
     }
     grow(p.goal.center, p.goal.size, p.goal.angle);

@@ -463,10 +463,10 @@ fn locate(field: &str, message: &str, o: &Origins, path: &Path) -> LoadError {
         o.hum.get(i).map(|f| (*f, key_of(tail)))
     } else if let Some(tail) = field.strip_prefix("agent.") {
         Some((o.agent, key_of(tail)))
-    } else if let Some(tail) = field.strip_prefix("goal.") {
-        Some((o.goal, key_of(tail)))
     } else {
-        None
+        field
+            .strip_prefix("goal.")
+            .map(|tail| (o.goal, key_of(tail)))
     };
     match hit {
         Some((f, key)) => frame_err(f, (!key.is_empty()).then_some(key), message),

@@ -1,0 +1,135 @@
+//! The command line as a user runs it: exit codes, summaries, conversions.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn subgoal(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+fn text(o: &Output) -> (String, String) {
+    (
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("subgoal-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir.join(name)
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+#[test]
+fn check_summarises_every_own_puzzle() {
+    let files = common::own_puzzles();
+    let args: Vec<&str> = std::iter::once("check")
+        .chain(files.iter().map(|f| s(f)))
+        .collect();
+    let o = subgoal(&args);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert_eq!(out.lines().count(), files.len());
+    let line = out
+        .lines()
+        .find(|l| l.contains("four-blocks"))
+        .expect("four-blocks listed");
+    assert!(line.contains("4 walls, 5 objects (goal object 'cube'), agent radius 0.2 at (-1.5, -1.5), goal region 0.3 x 0.3 at (1.5, 1.5)"), "{line}");
+}
+
+#[test]
+fn check_exits_2_on_an_invalid_file_and_names_it() {
+    let bad = tmp("bad.toml");
+    std::fs::write(&bad, "format = 1\nname = 'x'\n[agent]\nradius = 0.2\n").expect("writes");
+    let o = subgoal(&["check", s(&common::own("free-cube")), s(&bad)]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(out.lines().count(), 1, "the valid file is still summarised");
+    assert!(err.contains("bad.toml"), "{err}");
+}
+
+#[test]
+fn check_reads_benchmark_scenes() {
+    let Some(dir) = common::benchmarks() else {
+        return;
+    };
+    let f = dir.join("puzzles/p4-four-blocks.g");
+    let o = subgoal(&["check", s(&f)]);
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(
+        out.contains("4 walls, 5 objects (goal object 'obj'), agent radius 0.2 at (-1.3, -1.3)"),
+        "{out}"
+    );
+}
+
+#[test]
+fn import_export_round_trip_on_the_command_line() {
+    let g = tmp("wall.g");
+    let t = tmp("wall.toml");
+    let o = subgoal(&["export", s(&common::own("wall-regrasp")), "-o", s(&g)]);
+    assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
+    let o = subgoal(&["import", s(&g), "-o", s(&t)]);
+    assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
+    let original = std::fs::read_to_string(common::own("wall-regrasp")).expect("reads");
+    assert_eq!(std::fs::read_to_string(&t).expect("reads"), original);
+    // Without -o the TOML goes to standard output.
+    let o = subgoal(&["import", s(&g)]);
+    assert_eq!(text(&o).0, original);
+    // A missing input is bad input.
+    assert_eq!(
+        subgoal(&["import", "/nonexistent/x.g"]).status.code(),
+        Some(2)
+    );
+}
+
+#[test]
+fn validate_exit_codes() {
+    let puzzle = common::own("free-cube");
+    let good = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/free-cube-plan.json");
+    let o = subgoal(&["validate", s(&puzzle), "--plan", s(&good)]);
+    assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
+    assert!(
+        text(&o).0.starts_with("valid: 3 segments, 1 pick-places"),
+        "{:?}",
+        text(&o)
+    );
+
+    let bad = tmp("bad-plan.json");
+    std::fs::write(
+        &bad,
+        r#"{"format":1,"segments":[{"kind":"move","path":[[0.8,0.6],[1.9,0.6]]}]}"#,
+    )
+    .expect("writes");
+    let o = subgoal(&["validate", s(&puzzle), "--plan", s(&bad)]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o).0.contains("segment 0: at (") && text(&o).0.contains("wall 'arena_east'"),
+        "{:?}",
+        text(&o)
+    );
+
+    let broken = tmp("broken-plan.json");
+    std::fs::write(&broken, r#"{"format":1,"segments":[{"kind":"fly"}]}"#).expect("writes");
+    let o = subgoal(&["validate", s(&puzzle), "--plan", s(&broken)]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("broken-plan.json:1:"), "{:?}", text(&o));
+}
+
+#[test]
+fn every_subcommand_has_help_with_an_example() {
+    for cmd in ["check", "import", "export", "validate"] {
+        let o = subgoal(&[cmd, "--help"]);
+        assert_eq!(o.status.code(), Some(0));
+        assert!(text(&o).0.contains("Example:"), "{cmd}");
+    }
+}

@@ -1,0 +1,151 @@
+//! Property test: mutated benchmark scenes and puzzle files never make either parser panic;
+//! whatever is accepted is a valid puzzle that saves and loads back.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use proptest::prelude::*;
+use subgoal::puzzle::{self, Puzzle, rai};
+
+/// One edit of a text: at a relative position, delete some bytes, insert a token, or repeat a
+/// slice.
+#[derive(Debug, Clone)]
+enum Edit {
+    Delete(f64, usize),
+    Insert(f64, &'static str),
+    Repeat(f64, usize),
+}
+
+const TOKENS: &[&str] = &[
+    "{",
+    "}",
+    "[",
+    "]",
+    "(",
+    ")",
+    "<",
+    ">",
+    ":",
+    "=",
+    ",",
+    "'",
+    "\"",
+    "#",
+    "\n",
+    " ",
+    "-",
+    ".",
+    "0",
+    "1e308",
+    "nan",
+    "inf",
+    "-1",
+    "1e-320",
+    "Include 'x.g'",
+    "obj",
+    "ego",
+    "goal",
+    "logical:{ object }",
+    "contact:1",
+    "shape:ssBox",
+    "size:[]",
+    "Q:<t(1 2",
+    "d(90 0 0 1)",
+    "X:[0 0 0]",
+    "[[walls]]",
+    "[[objects]]",
+    "goal = true",
+    "radius = 0.0",
+    "size = [0.0, 0.0]",
+    "angle = 1e300",
+    "center = [1e300, 0.0]",
+    "format = 1",
+];
+
+fn edit() -> impl Strategy<Value = Edit> {
+    prop_oneof![
+        (0.0..1.0f64, 1usize..40).prop_map(|(p, n)| Edit::Delete(p, n)),
+        (0.0..1.0f64, proptest::sample::select(TOKENS)).prop_map(|(p, t)| Edit::Insert(p, t)),
+        (0.0..1.0f64, 1usize..60).prop_map(|(p, n)| Edit::Repeat(p, n)),
+    ]
+}
+
+fn apply(text: &str, edits: &[Edit]) -> String {
+    let mut b = text.as_bytes().to_vec();
+    for e in edits {
+        let at = |p: f64, len: usize| ((p * len as f64) as usize).min(len);
+        match *e {
+            Edit::Delete(p, n) => {
+                let i = at(p, b.len());
+                let j = (i + n).min(b.len());
+                b.drain(i..j);
+            }
+            Edit::Insert(p, t) => {
+                let i = at(p, b.len());
+                b.splice(i..i, t.bytes());
+            }
+            Edit::Repeat(p, n) => {
+                let i = at(p, b.len());
+                let j = (i + n).min(b.len());
+                let slice = b[i..j].to_vec();
+                b.splice(j..j, slice);
+            }
+        }
+    }
+    String::from_utf8_lossy(&b).into_owned()
+}
+
+/// An accepted puzzle must be valid and survive both formats.
+fn accepted_is_sound(p: &Puzzle) {
+    p.validate().expect("accepted puzzles are valid");
+    let t = puzzle::to_toml_string(p).expect("writes TOML");
+    let back = puzzle::from_toml_str(&t, Path::new("again.toml")).expect("reloads");
+    assert_eq!(&back, p);
+    let _ = rai::import_str(&rai::to_g_string(p), Path::new("again.g")).expect("re-imports");
+}
+
+fn inputs() -> (Vec<(PathBuf, String)>, Vec<String>) {
+    let mut scenes = Vec::new();
+    if let Some(dir) = common::benchmarks() {
+        for f in common::scenes(&dir) {
+            let text = std::fs::read_to_string(&f).expect("reads");
+            scenes.push((f, text));
+        }
+    }
+    let tomls = common::own_puzzles()
+        .iter()
+        .map(|f| std::fs::read_to_string(f).expect("reads"))
+        .collect();
+    (scenes, tomls)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_g_scenes_never_panic(which in 0usize..64, edits in proptest::collection::vec(edit(), 1..6)) {
+        let (scenes, tomls) = inputs();
+        if scenes.is_empty() {
+            // Without the benchmark folder, mutate exports of the project's own puzzles.
+            let p = puzzle::from_toml_str(&tomls[which % tomls.len()], Path::new("own.toml")).expect("own puzzle");
+            let text = apply(&rai::to_g_string(&p), &edits);
+            if let Ok(i) = rai::import_str(&text, Path::new("mutated.g")) { accepted_is_sound(&i.puzzle) }
+            return Ok(());
+        }
+        let (path, text) = &scenes[which % scenes.len()];
+        // Keep the real path so that Include resolves.
+        let mutated = apply(text, &edits);
+        if let Ok(i) = rai::import_str(&mutated, path) { accepted_is_sound(&i.puzzle) }
+    }
+
+    #[test]
+    fn mutated_toml_puzzles_never_panic(which in 0usize..64, edits in proptest::collection::vec(edit(), 1..6)) {
+        let (_, tomls) = inputs();
+        let mutated = apply(&tomls[which % tomls.len()], &edits);
+        match puzzle::from_toml_str(&mutated, Path::new("mutated.toml")) {
+            Ok(p) => accepted_is_sound(&p),
+            Err(e) => prop_assert!(e.to_string().starts_with("mutated.toml"), "{}", e),
+        }
+    }
+}
