@@ -5,6 +5,20 @@
 //! collision geometry ([`geometry`]) and plans with their independent validator ([`plan`]).
 //! Units are meters and radians throughout.
 
+//! # Example
+//!
+//! ```
+//! use subgoal::{plan, puzzle};
+//!
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let loaded = puzzle::load("puzzles/free-cube.toml".as_ref())?;
+//! let plan = plan::Plan::load("tests/data/free-cube-plan.json".as_ref())?;
+//! let summary = plan::validate(&loaded.puzzle, &plan)?;
+//! assert_eq!(summary.carries, 1);
+//! # Ok(())
+//! # }
+//! ```
+
 pub mod fsutil;
 pub mod geometry;
 pub mod plan;
