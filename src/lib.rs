@@ -21,5 +21,6 @@
 
 pub mod fsutil;
 pub mod geometry;
+pub mod motion;
 pub mod plan;
 pub mod puzzle;

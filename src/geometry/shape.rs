@@ -95,6 +95,26 @@ impl Convex {
         self.radius
     }
 
+    /// The core's vertices relative to the shape's center, rotated into the world frame,
+    /// counter-clockwise: one for a disk, two for a stadium, four for a box.
+    pub fn core_vertices(&self) -> Vec<Vec2> {
+        let rot = parry2d_f64::math::Rot2::new(self.angle);
+        let local: Vec<Vec2> = match &self.core {
+            Core::Point => vec![Vec2::ZERO],
+            Core::Segment(s) => vec![s.a, s.b],
+            Core::Cuboid(c) => {
+                let h = c.half_extents;
+                vec![
+                    Vec2::new(-h.x, -h.y),
+                    Vec2::new(h.x, -h.y),
+                    Vec2::new(h.x, h.y),
+                    Vec2::new(-h.x, h.y),
+                ]
+            }
+        };
+        local.into_iter().map(|v| rot * v).collect()
+    }
+
     /// Radius of the smallest disk around the local origin that contains the shape.
     pub fn bounding_radius(&self) -> f64 {
         let core = match &self.core {

@@ -108,6 +108,11 @@ impl World {
         self.walls.iter().zip(self.wall_centers.iter().copied())
     }
 
+    /// The agent's workspace limits `[x_min, x_max, y_min, y_max]`, meters.
+    pub fn limits(&self) -> [f64; 4] {
+        self.limits
+    }
+
     /// Whether the agent center `p` is inside the workspace limits.
     pub fn within_limits(&self, p: Vec2) -> bool {
         let [x0, x1, y0, y1] = self.limits;

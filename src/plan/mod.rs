@@ -3,7 +3,7 @@
 
 mod validate;
 
-pub use validate::{POSITION_EPS, PlanError, PlanFailure, PlanSummary, validate};
+pub use validate::{POSITION_EPS, PlanError, PlanFailure, PlanSummary, validate, validate_motion};
 
 use std::path::Path;
 

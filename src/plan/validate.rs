@@ -143,6 +143,31 @@ fn name_of(p: &Puzzle, o: Obstacle) -> String {
 
 /// Re-checks `plan` on `puzzle` (see the module docs). The puzzle should be valid.
 pub fn validate(puzzle: &Puzzle, plan: &Plan) -> Result<PlanSummary, PlanError> {
+    let summary = validate_motion(puzzle, plan)?;
+    let Some(gi) = puzzle.goal_object() else {
+        return Err(PlanError {
+            segment: None,
+            at: None,
+            failure: PlanFailure::NoGoalObject,
+        });
+    };
+    let center = summary.final_objects[gi];
+    if !puzzle.goal.contains(center) {
+        return Err(PlanError {
+            segment: None,
+            at: None,
+            failure: PlanFailure::GoalMissed {
+                object: puzzle.objects[gi].name.clone(),
+                center,
+            },
+        });
+    }
+    Ok(summary)
+}
+
+/// Re-checks every motion of `plan` like [`validate`], without requiring the goal at the end:
+/// for partial plans, such as the solution of one subproblem.
+pub fn validate_motion(puzzle: &Puzzle, plan: &Plan) -> Result<PlanSummary, PlanError> {
     let world = World::new(puzzle);
     let mut objects: Vec<Vec2> = puzzle
         .objects
@@ -258,24 +283,6 @@ pub fn validate(puzzle: &Puzzle, plan: &Plan) -> Result<PlanSummary, PlanError> 
         agent = last;
     }
 
-    let Some(gi) = puzzle.goal_object() else {
-        return Err(PlanError {
-            segment: None,
-            at: None,
-            failure: PlanFailure::NoGoalObject,
-        });
-    };
-    let center = objects[gi].to_array();
-    if !puzzle.goal.contains(center) {
-        return Err(PlanError {
-            segment: None,
-            at: None,
-            failure: PlanFailure::GoalMissed {
-                object: puzzle.objects[gi].name.clone(),
-                center,
-            },
-        });
-    }
     Ok(PlanSummary {
         length: plan.length(),
         carries: plan.carries(),

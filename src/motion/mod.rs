@@ -1,0 +1,124 @@
+//! Motion planning for the free agent and for the agent carrying an object, on the exact
+//! configuration space ([`CSpace`]).
+//!
+//! Two planners: the lattice planner (default; A* on scene-aligned lattices, reliable in
+//! passages exactly as wide as the mover) and RRT-Connect (the paper's planner). Both check
+//! every edge exactly and shortcut their paths.
+
+mod cspace;
+mod lattice;
+mod polygon;
+mod rrt;
+mod shortcut;
+
+pub use cspace::{CObstacle, CSpace, PLAN_MARGIN};
+pub use lattice::{LatticeConfig, lattice_path};
+pub use polygon::Polygon;
+pub use rrt::{RrtConfig, rrt_connect};
+pub use shortcut::{length, shortcut};
+
+use rand::Rng;
+
+use crate::geometry::{Mover, Vec2, World};
+
+/// Which motion planner to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Planner {
+    /// A* on scene-aligned lattices.
+    #[default]
+    Lattice,
+    /// Bi-directional RRT.
+    RrtConnect,
+}
+
+/// Settings of motion planning.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MotionConfig {
+    pub planner: Planner,
+    pub lattice: LatticeConfig,
+    pub rrt: RrtConfig,
+}
+
+/// Why no path was found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MotionFailure {
+    /// The start configuration is in collision.
+    StartInCollision,
+    /// The goal configuration is in collision.
+    GoalInCollision,
+    /// The planner found no path within its budget.
+    NoPath,
+}
+
+impl std::fmt::Display for MotionFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            MotionFailure::StartInCollision => "the start is in collision",
+            MotionFailure::GoalInCollision => "the goal is in collision",
+            MotionFailure::NoPath => "no path found within the budget",
+        })
+    }
+}
+
+/// The bounds to sample in: the workspace limits cut to the C-obstacles' extent.
+fn sample_bounds(cs: &CSpace) -> [f64; 4] {
+    let [mut x0, mut x1, mut y0, mut y1] = cs.limits();
+    let mut lo = Vec2::splat(f64::INFINITY);
+    let mut hi = Vec2::splat(f64::NEG_INFINITY);
+    for o in cs.obstacles() {
+        let (a, b) = o.core.bounds();
+        lo = lo.min(a - Vec2::splat(o.radius));
+        hi = hi.max(b + Vec2::splat(o.radius));
+    }
+    if lo.x.is_finite() {
+        x0 = x0.max(lo.x);
+        x1 = x1.min(hi.x);
+        y0 = y0.max(lo.y);
+        y1 = y1.min(hi.y);
+    }
+    [x0, x1.max(x0), y0, y1.max(y0)]
+}
+
+/// A collision-free path for `mover` from `start` to `goal` (agent positions), with the objects
+/// at `objects`; the path starts at `start` and ends at `goal`.
+pub fn plan(
+    world: &World,
+    objects: &[Vec2],
+    mover: Mover,
+    start: Vec2,
+    goal: Vec2,
+    cfg: &MotionConfig,
+    rng: &mut impl Rng,
+) -> Result<Vec<Vec2>, MotionFailure> {
+    let cs = CSpace::new(world, objects, mover);
+    plan_in(&cs, mover, start, goal, cfg, rng)
+}
+
+/// [`plan`] on a C-space built beforehand (reuse it for several queries of one mover).
+pub fn plan_in(
+    cs: &CSpace,
+    mover: Mover,
+    start: Vec2,
+    goal: Vec2,
+    cfg: &MotionConfig,
+    rng: &mut impl Rng,
+) -> Result<Vec<Vec2>, MotionFailure> {
+    if !cs.is_free(start) {
+        return Err(MotionFailure::StartInCollision);
+    }
+    if !cs.is_free(goal) {
+        return Err(MotionFailure::GoalInCollision);
+    }
+    let path = match cfg.planner {
+        Planner::Lattice => {
+            let mut origins = vec![Vec2::ZERO];
+            if let Mover::Carry(g) = mover {
+                // Put the carried object's center on lattice points too.
+                origins.push(-g.offset);
+            }
+            lattice_path(cs, start, goal, &origins, &cfg.lattice)
+        }
+        Planner::RrtConnect => rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, rng),
+    };
+    path.ok_or(MotionFailure::NoPath)
+}

@@ -1,0 +1,222 @@
+//! Small exact convex polygons: the cores of configuration-space obstacles.
+//!
+//! A polygon here may degenerate to a segment (two vertices) or a point (one). Distances are
+//! computed in closed form, so a passage exactly as wide as the moving shape stays open.
+
+use crate::geometry::Vec2;
+
+/// A convex polygon with counter-clockwise vertices (1, 2 or at least 3 of them), in world
+/// coordinates.
+#[derive(Debug, Clone)]
+pub struct Polygon {
+    vertices: Vec<Vec2>,
+    /// Axis-aligned bounds: (min, max).
+    bounds: (Vec2, Vec2),
+}
+
+fn cross(o: Vec2, a: Vec2, b: Vec2) -> f64 {
+    (a - o).perp_dot(b - o)
+}
+
+/// Distance from `p` to the segment `a`-`b`.
+pub fn point_segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    let t = if len2 > 0.0 {
+        ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + ab * t - p).length()
+}
+
+/// Whether segments `a`-`b` and `c`-`d` intersect (touching counts).
+fn segments_intersect(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> bool {
+    let d1 = cross(c, d, a);
+    let d2 = cross(c, d, b);
+    let d3 = cross(a, b, c);
+    let d4 = cross(a, b, d);
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    let on = |p: Vec2, q: Vec2, r: Vec2, side: f64| {
+        side == 0.0 && point_segment_distance(r, p, q) == 0.0
+    };
+    on(c, d, a, d1) || on(c, d, b, d2) || on(a, b, c, d3) || on(a, b, d, d4)
+}
+
+impl Polygon {
+    /// The convex hull of `points` (Andrew's monotone chain). Empty input gives the origin.
+    pub fn hull(points: &[Vec2]) -> Self {
+        let mut pts: Vec<Vec2> = points.to_vec();
+        pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+        pts.dedup_by(|a, b| (*a - *b).length_squared() < 1e-24);
+        let vertices = if pts.len() <= 2 {
+            if pts.is_empty() {
+                vec![Vec2::ZERO]
+            } else {
+                pts
+            }
+        } else {
+            let mut lower: Vec<Vec2> = Vec::new();
+            for &p in &pts {
+                while lower.len() >= 2
+                    && cross(lower[lower.len() - 2], lower[lower.len() - 1], p) <= 0.0
+                {
+                    lower.pop();
+                }
+                lower.push(p);
+            }
+            let mut upper: Vec<Vec2> = Vec::new();
+            for &p in pts.iter().rev() {
+                while upper.len() >= 2
+                    && cross(upper[upper.len() - 2], upper[upper.len() - 1], p) <= 0.0
+                {
+                    upper.pop();
+                }
+                upper.push(p);
+            }
+            lower.pop();
+            upper.pop();
+            lower.extend(upper);
+            lower
+        };
+        let mut lo = Vec2::splat(f64::INFINITY);
+        let mut hi = Vec2::splat(f64::NEG_INFINITY);
+        for v in &vertices {
+            lo = lo.min(*v);
+            hi = hi.max(*v);
+        }
+        Self {
+            vertices,
+            bounds: (lo, hi),
+        }
+    }
+
+    /// The Minkowski sum of `a` placed at `at_a` and `b` placed at `at_b` (vertex lists relative
+    /// to their centers).
+    pub fn minkowski(a: &[Vec2], at_a: Vec2, b: &[Vec2], at_b: Vec2) -> Self {
+        let mut pts = Vec::with_capacity(a.len() * b.len());
+        for &u in a {
+            for &v in b {
+                pts.push(at_a + u + at_b + v);
+            }
+        }
+        Self::hull(&pts)
+    }
+
+    /// The vertices, counter-clockwise.
+    pub fn vertices(&self) -> &[Vec2] {
+        &self.vertices
+    }
+
+    /// Axis-aligned bounds (min, max).
+    pub fn bounds(&self) -> (Vec2, Vec2) {
+        self.bounds
+    }
+
+    fn edges(&self) -> impl Iterator<Item = (Vec2, Vec2)> + '_ {
+        let n = self.vertices.len();
+        let count = if n <= 1 {
+            0
+        } else if n == 2 {
+            1
+        } else {
+            n
+        };
+        (0..count).map(move |i| (self.vertices[i], self.vertices[(i + 1) % n]))
+    }
+
+    /// Whether `p` is inside or on the polygon (only a polygon with three or more vertices has
+    /// an inside).
+    fn contains(&self, p: Vec2) -> bool {
+        self.vertices.len() >= 3 && self.edges().all(|(a, b)| cross(a, b, p) >= 0.0)
+    }
+
+    /// Signed distance from `p`: negative inside.
+    pub fn signed_distance(&self, p: Vec2) -> f64 {
+        let d = match self.vertices.len() {
+            1 => (p - self.vertices[0]).length(),
+            _ => self
+                .edges()
+                .map(|(a, b)| point_segment_distance(p, a, b))
+                .fold(f64::INFINITY, f64::min),
+        };
+        if self.contains(p) { -d } else { d }
+    }
+
+    /// Distance from the segment `a`-`b` to the polygon: 0 when they meet.
+    pub fn segment_distance(&self, a: Vec2, b: Vec2) -> f64 {
+        if self.contains(a) || self.contains(b) {
+            return 0.0;
+        }
+        let mut best = f64::INFINITY;
+        for (u, v) in self.edges() {
+            if segments_intersect(a, b, u, v) {
+                return 0.0;
+            }
+            best = best
+                .min(point_segment_distance(u, a, b))
+                .min(point_segment_distance(v, a, b));
+            best = best
+                .min(point_segment_distance(a, u, v))
+                .min(point_segment_distance(b, u, v));
+        }
+        if self.vertices.len() == 1 {
+            best = point_segment_distance(self.vertices[0], a, b);
+        }
+        best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn square_distances() {
+        let sq = Polygon::hull(&[
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(0.0, 1.0),
+            Vec2::new(0.5, 0.5),
+        ]);
+        assert_eq!(sq.vertices().len(), 4);
+        assert!((sq.signed_distance(Vec2::new(2.0, 0.5)) - 1.0).abs() < 1e-12);
+        assert!((sq.signed_distance(Vec2::new(0.5, 0.75)) + 0.25).abs() < 1e-12);
+        assert!(
+            (sq.segment_distance(Vec2::new(-1.0, 2.0), Vec2::new(2.0, 2.0)) - 1.0).abs() < 1e-12
+        );
+        assert_eq!(
+            sq.segment_distance(Vec2::new(-1.0, 0.5), Vec2::new(2.0, 0.5)),
+            0.0
+        );
+        // Passing the corner (1, 1) diagonally at distance 0.1.
+        let n = Vec2::new(1.0, 1.0).normalize() * 0.1;
+        let d = Vec2::new(1.0, -1.0);
+        let c = Vec2::new(1.0, 1.0) + n;
+        assert!((sq.segment_distance(c - d, c + d) - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn minkowski_of_two_boxes_is_a_box() {
+        let a = [
+            Vec2::new(-0.1, -0.1),
+            Vec2::new(0.1, -0.1),
+            Vec2::new(0.1, 0.1),
+            Vec2::new(-0.1, 0.1),
+        ];
+        let b = [
+            Vec2::new(-0.5, -0.2),
+            Vec2::new(0.5, -0.2),
+            Vec2::new(0.5, 0.2),
+            Vec2::new(-0.5, 0.2),
+        ];
+        let m = Polygon::minkowski(&a, Vec2::new(1.0, 0.0), &b, Vec2::ZERO);
+        assert_eq!(m.vertices().len(), 4);
+        assert_eq!(m.bounds(), (Vec2::new(0.4, -0.3), Vec2::new(1.6, 0.3)));
+    }
+}
