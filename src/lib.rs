@@ -21,6 +21,9 @@
 
 pub mod fsutil;
 pub mod geometry;
+pub mod keyframes;
 pub mod motion;
 pub mod plan;
 pub mod puzzle;
+pub mod state;
+pub mod subproblem;

@@ -1,0 +1,327 @@
+//! Mode-switch keyframes of a pick-and-place: where the agent grasps the object (touching it)
+//! and where the pair is put down, found as a small nonlinear program from random
+//! initialisations, as the paper does with KOMO.
+//!
+//! Variables: the grasp position `p` of the agent and, when the place is a region rather than a
+//! point, the object's place `z`. Constraints, as least-squares residuals that vanish when met:
+//! touch (the agent's signed distance to the object is 0), clearance of the agent at the grasp,
+//! clearance of the agent and of the object at the place (signed distances at least a small
+//! margin), and `z` inside the region. Gradients are the contact normals of parry2d's signed
+//! distances. Gauss-Newton steps with a Levenberg damping solve it (nalgebra); every result is
+//! then re-checked exactly.
+
+use nalgebra::{DMatrix, DVector};
+use rand::Rng;
+
+use crate::geometry::{Convex, Grasp, Mover, Vec2, World};
+use crate::puzzle::GoalRegion;
+use crate::state::State;
+
+/// Clearance the program aims for (meters) at constraints that are inequalities: a little
+/// more than the tolerance, so that results stay feasible after rounding.
+const AIM: f64 = 1e-3;
+/// How close to exact a feasible keyframe must be (meters): a tenth of the model's tolerance, so
+/// that the motion planners (which allow half of it) accept the keyframes as they are.
+const STRICT: f64 = 1e-5;
+/// Gauss-Newton iterations per initialisation.
+const ITERATIONS: usize = 40;
+
+/// Where the object goes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Place {
+    /// Exactly here (a subgoal z).
+    At(Vec2),
+    /// Anywhere with the object's center inside this region (the goal).
+    InRegion(GoalRegion),
+    /// Anywhere free within these bounds `[x_min, x_max, y_min, y_max]` (moving an obstacle
+    /// out of the way).
+    Anywhere([f64; 4]),
+}
+
+/// A feasible pair of mode switches for moving one object.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Keyframes {
+    /// The grasp: the object rides at `agent + offset`.
+    pub grasp: Grasp,
+    /// Agent position at the pick, meters.
+    pub pick: Vec2,
+    /// Agent position at the place, meters.
+    pub place: Vec2,
+    /// The object's center at the place, meters.
+    pub object_at: Vec2,
+}
+
+/// Counts of a keyframe search.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct KeyframeStats {
+    pub attempts: usize,
+    pub feasible: usize,
+}
+
+/// One residual row: value and gradient with respect to (p, z).
+struct Row {
+    value: f64,
+    dp: Vec2,
+    dz: Vec2,
+}
+
+struct Problem<'a> {
+    world: &'a World,
+    state: &'a State,
+    object: usize,
+    place: Place,
+}
+
+impl Problem<'_> {
+    fn object_shape(&self) -> &Convex {
+        self.world.object_shape(self.object)
+    }
+
+    /// Residuals at (p, z).
+    fn rows(&self, p: Vec2, z: Vec2) -> Vec<Row> {
+        let w = self.world;
+        let c = self.state.objects[self.object];
+        let mut rows = Vec::new();
+        // Touch: equality.
+        let t = w.touch_distance(p, self.object, c);
+        rows.push(Row {
+            value: t.distance,
+            dp: t.normal,
+            dz: Vec2::ZERO,
+        });
+        let mover = Mover::Carry(Grasp {
+            object: self.object,
+            offset: Vec2::ZERO,
+        });
+        let agent = w.agent_shape();
+        // Agent clearance at the pick, with the object where it lies (it is excluded here: the
+        // touch row handles it).
+        for (_, shape, at) in w.obstacles(&self.state.objects, mover) {
+            let sd = agent.distance(p, shape, at);
+            if sd.distance < AIM {
+                rows.push(Row {
+                    value: AIM - sd.distance,
+                    dp: -sd.normal,
+                    dz: Vec2::ZERO,
+                });
+            }
+        }
+        // At the place the agent is at p + (z - c).
+        let q = p + (z - c);
+        let z_free = !matches!(self.place, Place::At(_));
+        for (_, shape, at) in w.obstacles(&self.state.objects, mover) {
+            let sd = agent.distance(q, shape, at);
+            if sd.distance < AIM {
+                let dz = if z_free { -sd.normal } else { Vec2::ZERO };
+                rows.push(Row {
+                    value: AIM - sd.distance,
+                    dp: -sd.normal,
+                    dz,
+                });
+            }
+            if z_free {
+                let so = self.object_shape().distance(z, shape, at);
+                if so.distance < AIM {
+                    rows.push(Row {
+                        value: AIM - so.distance,
+                        dp: Vec2::ZERO,
+                        dz: -so.normal,
+                    });
+                }
+            }
+        }
+        // The place region.
+        let bounds = match self.place {
+            Place::InRegion(g) if g.angle == 0.0 => Some([
+                g.center[0] - g.size[0] / 2.0,
+                g.center[0] + g.size[0] / 2.0,
+                g.center[1] - g.size[1] / 2.0,
+                g.center[1] + g.size[1] / 2.0,
+            ]),
+            Place::Anywhere(b) => Some(b),
+            _ => None,
+        };
+        if let Some([x0, x1, y0, y1]) = bounds {
+            let m = AIM.min((x1 - x0) / 4.0).min((y1 - y0) / 4.0);
+            for (v, lo, hi, axis) in [(z.x, x0, x1, Vec2::X), (z.y, y0, y1, Vec2::Y)] {
+                if v < lo + m {
+                    rows.push(Row {
+                        value: lo + m - v,
+                        dp: Vec2::ZERO,
+                        dz: -axis,
+                    });
+                } else if v > hi - m {
+                    rows.push(Row {
+                        value: v - (hi - m),
+                        dp: Vec2::ZERO,
+                        dz: axis,
+                    });
+                }
+            }
+        }
+        if let Place::InRegion(g) = self.place
+            && g.angle != 0.0
+            && !g.contains(z.to_array())
+        {
+            let d = Vec2::from(g.center) - z;
+            rows.push(Row {
+                value: d.length(),
+                dp: Vec2::ZERO,
+                dz: -d.normalize_or_zero(),
+            });
+        }
+        rows
+    }
+
+    /// Gauss-Newton with Levenberg damping from (p, z).
+    fn solve(&self, mut p: Vec2, mut z: Vec2) -> (Vec2, Vec2) {
+        let z_free = !matches!(self.place, Place::At(_));
+        let n = if z_free { 4 } else { 2 };
+        let mut lambda = 1e-3;
+        for _ in 0..ITERATIONS {
+            let rows = self.rows(p, z);
+            let cost: f64 = rows.iter().map(|r| r.value * r.value).sum();
+            if cost < 1e-14 {
+                break;
+            }
+            let mut j = DMatrix::<f64>::zeros(rows.len(), n);
+            let mut r = DVector::<f64>::zeros(rows.len());
+            for (i, row) in rows.iter().enumerate() {
+                r[i] = row.value;
+                j[(i, 0)] = row.dp.x;
+                j[(i, 1)] = row.dp.y;
+                if z_free {
+                    j[(i, 2)] = row.dz.x;
+                    j[(i, 3)] = row.dz.y;
+                }
+            }
+            let jt = j.transpose();
+            let mut a = &jt * &j;
+            for k in 0..n {
+                a[(k, k)] += lambda;
+            }
+            let Some(step) = a.lu().solve(&(-(&jt * &r))) else {
+                break;
+            };
+            let (np, nz) = (
+                p + Vec2::new(step[0], step[1]),
+                if z_free {
+                    z + Vec2::new(step[2], step[3])
+                } else {
+                    z
+                },
+            );
+            let new_cost: f64 = self.rows(np, nz).iter().map(|r| r.value * r.value).sum();
+            if new_cost < cost {
+                p = np;
+                z = nz;
+                lambda = (lambda * 0.3).max(1e-9);
+            } else {
+                lambda *= 10.0;
+                if lambda > 1e6 {
+                    break;
+                }
+            }
+        }
+        (p, z)
+    }
+
+    /// Exact check of a candidate, with the model's tolerance.
+    fn feasible(&self, p: Vec2, z: Vec2) -> Option<Keyframes> {
+        let w = self.world;
+        let c = self.state.objects[self.object];
+        if !(p.is_finite() && z.is_finite())
+            || w.touch_distance(p, self.object, c).distance.abs() > STRICT
+        {
+            return None;
+        }
+        let region_ok = match self.place {
+            Place::At(at) => (at - z).length() <= 1e-9,
+            Place::InRegion(g) => g.contains(z.to_array()),
+            Place::Anywhere([x0, x1, y0, y1]) => z.x >= x0 && z.x <= x1 && z.y >= y0 && z.y <= y1,
+        };
+        if !region_ok {
+            return None;
+        }
+        let grasp = Grasp {
+            object: self.object,
+            offset: c - p,
+        };
+        let place = z - grasp.offset;
+        // The pick and the place: the agent and the object clear of everything else (the other
+        // objects where they lie), with room to spare for the planners' margin.
+        for at in [p, place] {
+            if !w.within_limits(at) {
+                return None;
+            }
+            if w.clearance(&self.state.objects, Mover::Carry(grasp), at)
+                .is_some_and(|c| c.sd.distance < -STRICT)
+            {
+                return None;
+            }
+        }
+        Some(Keyframes {
+            grasp,
+            pick: p,
+            place,
+            object_at: z,
+        })
+    }
+}
+
+/// Whether object `object` could stand at `z` (against walls and the other objects where they
+/// lie), ignoring the agent: the cheapest bound on a place.
+pub fn object_fits(world: &World, state: &State, object: usize, z: Vec2) -> bool {
+    let mut objects = state.objects.clone();
+    objects[object] = z;
+    world.object_collision(&objects, object).is_none()
+}
+
+/// Searches keyframes for moving `object` from configuration `state` to `place`, from up to
+/// `attempts` random initialisations; returns every feasible result found (possibly none), in
+/// the order found, and the counts.
+pub fn keyframes(
+    world: &World,
+    state: &State,
+    object: usize,
+    place: Place,
+    attempts: usize,
+    rng: &mut impl Rng,
+) -> (Vec<Keyframes>, KeyframeStats) {
+    let prob = Problem {
+        world,
+        state,
+        object,
+        place,
+    };
+    let c = state.objects[object];
+    let reach = world.agent_shape().radius() + world.object_shape(object).bounding_radius();
+    let mut out = Vec::new();
+    let mut stats = KeyframeStats::default();
+    for _ in 0..attempts {
+        stats.attempts += 1;
+        let theta = rng.random_range(0.0..std::f64::consts::TAU);
+        let p0 = c + Vec2::new(theta.cos(), theta.sin()) * reach;
+        let z0 = match place {
+            Place::At(z) => z,
+            Place::InRegion(g) => {
+                let (lx, ly) = (
+                    rng.random_range(-0.5..=0.5) * g.size[0],
+                    rng.random_range(-0.5..=0.5) * g.size[1],
+                );
+                let (s, co) = g.angle.sin_cos();
+                Vec2::from(g.center) + Vec2::new(co * lx - s * ly, s * lx + co * ly)
+            }
+            Place::Anywhere([x0, x1, y0, y1]) => Vec2::new(
+                rng.random_range(x0..=x1.max(x0)),
+                rng.random_range(y0..=y1.max(y0)),
+            ),
+        };
+        let (p, z) = prob.solve(p0, z0);
+        if let Some(k) = prob.feasible(p, z) {
+            stats.feasible += 1;
+            out.push(k);
+        }
+    }
+    (out, stats)
+}

@@ -1,0 +1,35 @@
+//! The paper's configuration x: where the agent and every movable object are.
+
+use crate::geometry::Vec2;
+use crate::puzzle::Puzzle;
+
+/// A configuration between actions: the agent holds nothing (a grasp lives only inside a carry).
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    /// The agent disk's center, meters.
+    pub agent: Vec2,
+    /// Every object's center, meters, in puzzle order.
+    pub objects: Vec<Vec2>,
+}
+
+impl State {
+    /// The puzzle's start configuration x0.
+    pub fn start(p: &Puzzle) -> Self {
+        Self {
+            agent: Vec2::from(p.agent.start),
+            objects: p
+                .objects
+                .iter()
+                .map(|o| Vec2::from(o.shape.center))
+                .collect(),
+        }
+    }
+
+    /// This configuration with object `i` moved to `to` and the agent at `agent`.
+    pub fn with_moved(&self, i: usize, to: Vec2, agent: Vec2) -> Self {
+        let mut s = self.clone();
+        s.objects[i] = to;
+        s.agent = agent;
+        s
+    }
+}

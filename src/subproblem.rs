@@ -1,0 +1,159 @@
+//! `sub_solve` P~(x, (o, z)): the fixed skeleton pick o, place o at z. Keyframes first, then the
+//! two paths: the agent to the grasp, and the agent with the object to the place.
+
+use rand::Rng;
+
+use crate::geometry::{Grasp, Mover, Vec2, World};
+use crate::keyframes::{self, KeyframeStats, Place};
+use crate::motion::{self, CSpace, MotionConfig, MotionFailure};
+use crate::state::State;
+
+/// Settings of `sub_solve`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SubSolveConfig {
+    /// Random initialisations of the keyframe program.
+    pub keyframe_attempts: usize,
+    /// Distinct feasible grasps whose paths are tried.
+    pub max_grasps: usize,
+    pub motion: MotionConfig,
+}
+
+impl Default for SubSolveConfig {
+    fn default() -> Self {
+        Self {
+            keyframe_attempts: 8,
+            max_grasps: 4,
+            motion: MotionConfig::default(),
+        }
+    }
+}
+
+/// One solved pick-and-place: the agent walks to the grasp, then carries the object.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PickPlace {
+    pub grasp: Grasp,
+    /// Agent path from where it was to the pick position.
+    pub approach: Vec<Vec2>,
+    /// Agent path carrying the object from the pick to the place.
+    pub carry: Vec<Vec2>,
+}
+
+/// Why a subproblem failed; later stages are the more informative.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum SubFailure {
+    /// The object does not fit at the place at all.
+    PlaceBlocked,
+    /// No grasp and place pair satisfies the mode-switch constraints.
+    NoFeasibleKeyframe,
+    /// No feasible grasp can be reached by the agent.
+    NoPathToGrasp,
+    /// The object can be grasped, but not carried to the place.
+    NoCarryPath,
+}
+
+impl std::fmt::Display for SubFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            SubFailure::PlaceBlocked => "the object does not fit at the place",
+            SubFailure::NoFeasibleKeyframe => "no feasible grasp and place keyframes",
+            SubFailure::NoPathToGrasp => "no path for the agent to a feasible grasp",
+            SubFailure::NoCarryPath => "no path to carry the object to the place",
+        })
+    }
+}
+
+/// What a sub_solve did, for statistics.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SubStats {
+    pub keyframes: KeyframeStats,
+    pub motion_queries: usize,
+}
+
+/// Solves P~(state, (object, place)). On success returns the pick-place and the configuration
+/// it ends in.
+pub fn sub_solve(
+    world: &World,
+    state: &State,
+    object: usize,
+    place: Place,
+    cfg: &SubSolveConfig,
+    rng: &mut impl Rng,
+    stats: &mut SubStats,
+) -> Result<(PickPlace, State), SubFailure> {
+    if let Place::At(z) = place
+        && !keyframes::object_fits(world, state, object, z)
+    {
+        return Err(SubFailure::PlaceBlocked);
+    }
+    let (found, ks) = keyframes::keyframes(world, state, object, place, cfg.keyframe_attempts, rng);
+    stats.keyframes.attempts += ks.attempts;
+    stats.keyframes.feasible += ks.feasible;
+    // Distinct grasps only: many initialisations converge to the same one.
+    let mut distinct: Vec<keyframes::Keyframes> = Vec::new();
+    for k in found {
+        if distinct.iter().all(|d| {
+            (d.grasp.offset - k.grasp.offset).length() > 0.01
+                || (d.object_at - k.object_at).length() > 0.01
+        }) {
+            distinct.push(k);
+        }
+    }
+    if distinct.is_empty() {
+        return Err(SubFailure::NoFeasibleKeyframe);
+    }
+    let free = CSpace::new(world, &state.objects, Mover::Free);
+    let mut worst = SubFailure::NoFeasibleKeyframe;
+    for k in distinct.into_iter().take(cfg.max_grasps) {
+        stats.motion_queries += 1;
+        let approach =
+            match motion::plan_in(&free, Mover::Free, state.agent, k.pick, &cfg.motion, rng) {
+                Ok(p) => p,
+                Err(_) => {
+                    worst = worst.max(SubFailure::NoPathToGrasp);
+                    continue;
+                }
+            };
+        stats.motion_queries += 1;
+        let mover = Mover::Carry(k.grasp);
+        let carry_cs = CSpace::new(world, &state.objects, mover);
+        match motion::plan_in(&carry_cs, mover, k.pick, k.place, &cfg.motion, rng) {
+            Ok(carry) => {
+                let next = state.with_moved(object, k.object_at, k.place);
+                return Ok((
+                    PickPlace {
+                        grasp: k.grasp,
+                        approach,
+                        carry,
+                    },
+                    next,
+                ));
+            }
+            Err(
+                MotionFailure::StartInCollision
+                | MotionFailure::GoalInCollision
+                | MotionFailure::NoPath,
+            ) => {
+                worst = worst.max(SubFailure::NoCarryPath);
+            }
+        }
+    }
+    Err(worst)
+}
+
+/// The plan of a sequence of pick-places (each approach is a move, each carry a carry).
+pub fn to_plan(puzzle: &crate::puzzle::Puzzle, steps: &[PickPlace]) -> crate::plan::Plan {
+    use crate::plan::{Plan, Segment};
+    let pts = |v: &[Vec2]| v.iter().map(|p| p.to_array()).collect::<Vec<_>>();
+    let mut plan = Plan::new(puzzle.name.clone());
+    for s in steps {
+        plan.segments.push(Segment::Move {
+            path: pts(&s.approach),
+        });
+        plan.segments.push(Segment::Carry {
+            object: puzzle.objects[s.grasp.object].name.clone(),
+            grasp: s.grasp.offset.to_array(),
+            path: pts(&s.carry),
+        });
+    }
+    plan
+}
