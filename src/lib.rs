@@ -22,8 +22,11 @@
 pub mod fsutil;
 pub mod geometry;
 pub mod keyframes;
+pub mod lgp;
 pub mod motion;
 pub mod plan;
 pub mod puzzle;
+pub mod search;
 pub mod state;
+pub mod subgoals;
 pub mod subproblem;

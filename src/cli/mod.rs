@@ -3,6 +3,7 @@
 
 mod check;
 mod convert;
+mod solve;
 mod validate;
 
 use std::process::ExitCode;
@@ -25,6 +26,7 @@ enum Command {
     Import(convert::ImportArgs),
     Export(convert::ExportArgs),
     Validate(validate::Args),
+    Solve(solve::Args),
 }
 
 /// Parses the command line and runs the chosen subcommand.
@@ -42,6 +44,7 @@ pub fn run() -> ExitCode {
         Command::Import(a) => convert::import(a),
         Command::Export(a) => convert::export(a),
         Command::Validate(a) => validate::run(a),
+        Command::Solve(a) => solve::run(a),
     };
     match result {
         Ok(code) => ExitCode::from(code),

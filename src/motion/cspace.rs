@@ -43,12 +43,21 @@ impl CSpace {
     /// The C-space of `mover` with the objects at `objects` (the carried one is ignored as an
     /// obstacle).
     pub fn new(world: &World, objects: &[Vec2], mover: Mover) -> Self {
+        Self::ignoring(world, objects, mover, None)
+    }
+
+    /// [`CSpace::new`] with one more object left out of the obstacles (e.g. the object the agent
+    /// is heading for).
+    pub fn ignoring(world: &World, objects: &[Vec2], mover: Mover, ignored: Option<usize>) -> Self {
         let mut obstacles = Vec::new();
         for (part, offset, _) in world.parts(mover, Vec2::ZERO) {
             // Reflected part: positions p with part at p + offset overlapping obstacle at c are
             // p in c - offset + (core_obstacle (+) -core_part).
             let reflected: Vec<Vec2> = part.core_vertices().into_iter().map(|v| -v).collect();
             for (obstacle, shape, c) in world.obstacles(objects, mover) {
+                if matches!((obstacle, ignored), (Obstacle::Object(i), Some(j)) if i == j) {
+                    continue;
+                }
                 let core =
                     Polygon::minkowski(&shape.core_vertices(), c - offset, &reflected, Vec2::ZERO);
                 obstacles.push(CObstacle {

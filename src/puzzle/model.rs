@@ -134,6 +134,35 @@ impl Puzzle {
         }
     }
 
+    /// The region the agent can work in: the workspace limits cut to the walls' extent (where
+    /// there are walls), `[x_min, x_max, y_min, y_max]`, meters.
+    pub fn bounds(&self) -> [f64; 4] {
+        let [mut x0, mut x1, mut y0, mut y1] = self.agent.limits;
+        if !self.walls.is_empty() {
+            let (mut lx, mut hx, mut ly, mut hy) = (
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+            );
+            for w in &self.walls {
+                let b = &w.shape;
+                let (s, c) = b.angle.sin_cos();
+                let rx = (c.abs() * b.size[0] + s.abs() * b.size[1]) / 2.0;
+                let ry = (s.abs() * b.size[0] + c.abs() * b.size[1]) / 2.0;
+                lx = lx.min(b.center[0] - rx);
+                hx = hx.max(b.center[0] + rx);
+                ly = ly.min(b.center[1] - ry);
+                hy = hy.max(b.center[1] + ry);
+            }
+            x0 = x0.max(lx);
+            x1 = x1.min(hx).max(x0);
+            y0 = y0.max(ly);
+            y1 = y1.min(hy).max(y0);
+        }
+        [x0, x1, y0, y1]
+    }
+
     /// Index of the object called `name`.
     pub fn object_index(&self, name: &str) -> Option<usize> {
         self.objects.iter().position(|o| o.name == name)

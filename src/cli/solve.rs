@@ -1,0 +1,249 @@
+//! `subgoal solve`: plan a puzzle with the forward subproblem search (or the baseline alone).
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use subgoal::motion::Planner;
+use subgoal::plan::{Plan, Segment, validate};
+use subgoal::puzzle::{self, Puzzle};
+use subgoal::search::{ForwardSearch, Method, SearchConfig, SearchEvent, Status};
+
+/// Solve a puzzle (.toml or .g) and print the plan as actions.
+///
+/// Every plan printed has passed the independent validator. The same seed gives the same plan.
+/// Exits 0 when solved, 1 when not solved within the budget, 2 on bad input.
+#[derive(clap::Args)]
+#[command(
+    after_help = "Example:\n  subgoal solve puzzles/walled-goal.toml --seed 3 --timeout 30 --plan-out /tmp/plan.json"
+)]
+pub struct Args {
+    /// The puzzle (.toml or .g).
+    puzzle: PathBuf,
+    /// Where subgoals come from: rnd, btl, hum, or mbts for the baseline alone.
+    #[arg(long, default_value = "rnd", value_parser = ["rnd", "btl", "hum", "mbts"])]
+    method: String,
+    /// Do not filter subgoal candidates by score.
+    #[arg(long)]
+    no_filter: bool,
+    /// Select configurations at random instead of by score.
+    #[arg(long)]
+    no_prio: bool,
+    /// Do not reject similar configurations.
+    #[arg(long)]
+    no_reject: bool,
+    /// Seed of the search's random number generator.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Time budget, seconds.
+    #[arg(long, default_value_t = 60.0)]
+    timeout: f64,
+    /// Motion planner: lattice (exact, scene-aligned) or rrt (RRT-Connect).
+    #[arg(long, default_value = "lattice", value_parser = ["lattice", "rrt"])]
+    planner: String,
+    /// Print every event of the search as it happens.
+    #[arg(short, long)]
+    verbose: bool,
+    /// Write the plan as JSON (docs/plan-format.md).
+    #[arg(long)]
+    plan_out: Option<PathBuf>,
+}
+
+/// The search configuration the flags describe.
+pub fn config(
+    method: &str,
+    no_filter: bool,
+    no_prio: bool,
+    no_reject: bool,
+    planner: &str,
+) -> SearchConfig {
+    let mut cfg = SearchConfig {
+        method: match method {
+            "btl" => Method::Btl,
+            "hum" => Method::Hum,
+            "mbts" => Method::Mbts,
+            _ => Method::Rnd,
+        },
+        filter: !no_filter,
+        prio: !no_prio,
+        reject: !no_reject,
+        ..SearchConfig::default()
+    };
+    let p = if planner == "rrt" {
+        Planner::RrtConnect
+    } else {
+        Planner::Lattice
+    };
+    cfg.sub.motion.planner = p;
+    cfg.inner.sub.motion.planner = p;
+    cfg.mbts.sub.motion.planner = p;
+    cfg
+}
+
+fn describe(p: &Puzzle, plan: &Plan) -> Vec<String> {
+    let mut out = Vec::new();
+    for seg in &plan.segments {
+        if let Segment::Carry {
+            object,
+            grasp,
+            path,
+        } = seg
+        {
+            let i = p.object_index(object).unwrap_or(0);
+            let start = path.first().copied().unwrap_or([0.0, 0.0]);
+            let end = path.last().copied().unwrap_or(start);
+            let angle = (-grasp[1]).atan2(-grasp[0]).to_degrees();
+            let at = [end[0] + grasp[0], end[1] + grasp[1]];
+            let _ = i;
+            out.push(format!(
+                "pick {object} from {angle:.0} deg (agent at ({:.3}, {:.3})), place it at ({:.3}, {:.3})",
+                start[0], start[1], at[0], at[1]
+            ));
+        }
+    }
+    out
+}
+
+pub fn run(args: Args) -> anyhow::Result<u8> {
+    if !(args.timeout.is_finite() && args.timeout > 0.0) {
+        anyhow::bail!(
+            "--timeout must be a positive number of seconds, got {}",
+            args.timeout
+        );
+    }
+    let loaded = puzzle::load(&args.puzzle)?;
+    super::print_warnings(&loaded.warnings);
+    let p = loaded.puzzle;
+    let cfg = config(
+        &args.method,
+        args.no_filter,
+        args.no_prio,
+        args.no_reject,
+        &args.planner,
+    );
+    let name = cfg.name();
+    let t0 = Instant::now();
+    let mut search = ForwardSearch::new(p.clone(), cfg, args.seed);
+    let names: Vec<String> = p.objects.iter().map(|o| o.name.clone()).collect();
+    let verbose = args.verbose;
+    let status = search
+        .run(Some(t0 + Duration::from_secs_f64(args.timeout)), |e| {
+            if verbose {
+                eprintln!(
+                    "[{:8.3} s] {}",
+                    t0.elapsed().as_secs_f64(),
+                    describe_event(e, &names)
+                );
+            }
+        })
+        .clone();
+    let secs = t0.elapsed().as_secs_f64();
+    let c = search.counts();
+    let counts = format!(
+        "{} iterations, {} subproblems ({} solved), {} configurations, {:.3} s",
+        c.iterations,
+        c.subproblems,
+        c.solved_subproblems,
+        search.nodes().len(),
+        secs
+    );
+    match status {
+        Status::Solved(plan) => {
+            // Re-checked here too: the binary reports nothing the validator has not accepted.
+            let summary = validate(&p, &plan)
+                .map_err(|e| anyhow::anyhow!("internal error: the plan found is invalid: {e}"))?;
+            println!("solved {} with {name} (seed {}):", p.name, args.seed);
+            for (k, line) in describe(&p, &plan).iter().enumerate() {
+                println!("  {}. {line}", k + 1);
+            }
+            println!(
+                "path length {:.3} m, {} pick-places",
+                summary.length, summary.carries
+            );
+            println!("{counts}");
+            if let Some(out) = &args.plan_out {
+                plan.save(out)?;
+                eprintln!("wrote {}", out.display());
+            }
+            Ok(0)
+        }
+        Status::Exhausted => {
+            println!(
+                "not solved: {} with {name} (seed {}) exhausted its configurations",
+                p.name, args.seed
+            );
+            println!("{counts}");
+            Ok(1)
+        }
+        Status::Running => {
+            println!(
+                "not solved: {} with {name} (seed {}) ran out of time ({} s)",
+                p.name, args.seed, args.timeout
+            );
+            println!("{counts}");
+            Ok(1)
+        }
+    }
+}
+
+/// One line about a search event.
+pub fn describe_event(e: &SearchEvent, names: &[String]) -> String {
+    let name = |o: &usize| names.get(*o).map_or("?", |s| s.as_str());
+    let xy = |v: &subgoal::geometry::Vec2| format!("({:.2}, {:.2})", v.x, v.y);
+    match e {
+        SearchEvent::NodeSelected {
+            node,
+            score,
+            visits,
+        } => format!("select x{node} (score {score}, visit {visits})"),
+        SearchEvent::SolveTried {
+            node,
+            result: Ok(()),
+        } => format!("x{node}: the original problem is solved"),
+        SearchEvent::SolveTried {
+            node,
+            result: Err(r),
+        } => format!("x{node}: the original problem failed: {r}"),
+        SearchEvent::Unreachable { node, object } => {
+            format!("x{node}: {} is not reachable", name(object))
+        }
+        SearchEvent::SubgoalsProposed {
+            node,
+            object,
+            raw,
+            kept,
+        } => {
+            let k: Vec<String> = kept.iter().map(xy).collect();
+            format!(
+                "x{node}: {} subgoals for {} ({} raw): {}",
+                kept.len(),
+                name(object),
+                raw.len(),
+                k.join(" ")
+            )
+        }
+        SearchEvent::SubproblemSolved {
+            from,
+            to,
+            object,
+            z,
+            ..
+        } => format!("x{from}: {} to {} solved -> x{to}", name(object), xy(z)),
+        SearchEvent::SubproblemFailed {
+            from,
+            object,
+            z,
+            reason,
+        } => format!("x{from}: {} to {} failed: {reason}", name(object), xy(z)),
+        SearchEvent::Rejected { from, object, z } => {
+            format!("x{from}: {} to {} rejected as similar", name(object), xy(z))
+        }
+        SearchEvent::Solved { node, plan } => format!(
+            "x{node}: solved, {} segments, validated",
+            plan.segments.len()
+        ),
+        SearchEvent::InvalidPlan { node, reason } => {
+            format!("x{node}: BUG: the plan found is invalid: {reason}")
+        }
+        SearchEvent::Exhausted => "every configuration was tried twice".to_string(),
+    }
+}

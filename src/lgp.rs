@@ -1,0 +1,200 @@
+//! `solve` P(x, g): an MBTS-style tree search over pick-place skeletons, the baseline of the
+//! paper and the inner solver of the forward subproblem search.
+//!
+//! A skeleton is a sequence of objects to move: any other objects first (each put anywhere
+//! free), the goal object last (into the goal region). Skeletons are tried shortest first, each
+//! under bounds of increasing cost, as in multi-bound tree search: each mode switch alone
+//! (every object of the skeleton can be grasped, the goal object fits in the goal region), then
+//! the keyframes of the whole skeleton jointly, then the paths.
+
+use std::time::Instant;
+
+use rand::Rng;
+
+use crate::geometry::{Vec2, World};
+use crate::keyframes::{self, Place};
+use crate::puzzle::GoalRegion;
+use crate::state::State;
+use crate::subproblem::{PickPlace, SubFailure, SubSolveConfig, SubStats, sub_solve};
+
+/// Settings of `solve`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolveConfig {
+    /// Longest skeleton, in pick-places (3: up to two other objects before the goal object).
+    pub max_depth: usize,
+    /// Random restarts per skeleton.
+    pub attempts: usize,
+    pub sub: SubSolveConfig,
+}
+
+impl Default for SolveConfig {
+    fn default() -> Self {
+        Self {
+            max_depth: 3,
+            attempts: 2,
+            sub: SubSolveConfig::default(),
+        }
+    }
+}
+
+/// Why `solve` found nothing: the deepest bound any skeleton reached.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum SolveFailure {
+    /// Some mode switch of every skeleton is infeasible on its own.
+    ModeSwitch,
+    /// The keyframes of no skeleton are jointly feasible.
+    Keyframes,
+    /// Keyframes were found but the paths failed (the last reason).
+    Path(SubFailure),
+    /// The deadline passed.
+    Timeout,
+}
+
+impl std::fmt::Display for SolveFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SolveFailure::ModeSwitch => {
+                f.write_str("a mode switch is infeasible in every skeleton")
+            }
+            SolveFailure::Keyframes => f.write_str("no skeleton has jointly feasible keyframes"),
+            SolveFailure::Path(r) => write!(f, "paths failed: {r}"),
+            SolveFailure::Timeout => f.write_str("out of time"),
+        }
+    }
+}
+
+/// The skeletons over `n` objects with goal object `goal`, shortest first, up to `depth`.
+pub fn skeletons(n: usize, goal: usize, depth: usize) -> Vec<Vec<usize>> {
+    let others: Vec<usize> = (0..n).filter(|&i| i != goal).collect();
+    let mut out = vec![vec![goal]];
+    let mut frontier: Vec<Vec<usize>> = vec![vec![]];
+    for _ in 1..depth.max(1) {
+        let mut next = Vec::new();
+        for prefix in &frontier {
+            for &o in &others {
+                if !prefix.contains(&o) {
+                    let mut s = prefix.clone();
+                    s.push(o);
+                    next.push(s);
+                }
+            }
+        }
+        for s in &next {
+            let mut full = s.clone();
+            full.push(goal);
+            out.push(full);
+        }
+        frontier = next;
+    }
+    out
+}
+
+/// The context of one `solve` call.
+pub struct Solver<'a> {
+    pub world: &'a World,
+    pub goal: GoalRegion,
+    pub goal_object: usize,
+    /// Where objects may be put out of the way: `[x_min, x_max, y_min, y_max]`.
+    pub bounds: [f64; 4],
+}
+
+impl Solver<'_> {
+    fn place_for(&self, object: usize) -> Place {
+        if object == self.goal_object {
+            Place::InRegion(self.goal)
+        } else {
+            Place::Anywhere(self.bounds)
+        }
+    }
+
+    /// Bound 1: every object of the skeleton can be touched somewhere free, and the goal object
+    /// fits in the goal region (ignoring the agent).
+    fn mode_switches_alone(&self, state: &State, skeleton: &[usize], rng: &mut impl Rng) -> bool {
+        let goal_fits = (0..16).any(|_| {
+            let z = Vec2::new(
+                self.goal.center[0] + rng.random_range(-0.5..=0.5) * self.goal.size[0],
+                self.goal.center[1] + rng.random_range(-0.5..=0.5) * self.goal.size[1],
+            );
+            keyframes::object_fits(self.world, state, self.goal_object, z)
+        }) || keyframes::object_fits(
+            self.world,
+            state,
+            self.goal_object,
+            Vec2::from(self.goal.center),
+        );
+        goal_fits
+            && skeleton.iter().all(|&o| {
+                let here = Place::At(state.objects[o]);
+                !keyframes::keyframes(self.world, state, o, here, 4, rng)
+                    .0
+                    .is_empty()
+            })
+    }
+
+    /// Bound 2: keyframes for the whole skeleton, chained without paths.
+    fn keyframes_jointly(&self, state: &State, skeleton: &[usize], rng: &mut impl Rng) -> bool {
+        let mut s = state.clone();
+        for &o in skeleton {
+            let (k, _) = keyframes::keyframes(self.world, &s, o, self.place_for(o), 6, rng);
+            let Some(k) = k.first() else { return false };
+            s = s.with_moved(o, k.object_at, k.place);
+        }
+        true
+    }
+
+    /// Solves P(state, g): the pick-places of the first skeleton that passes all bounds, or why
+    /// none did. Stops at `deadline`.
+    pub fn solve(
+        &self,
+        state: &State,
+        cfg: &SolveConfig,
+        deadline: Option<Instant>,
+        rng: &mut impl Rng,
+        stats: &mut SubStats,
+    ) -> Result<Vec<PickPlace>, SolveFailure> {
+        let mut deepest = SolveFailure::ModeSwitch;
+        let late = || deadline.is_some_and(|d| Instant::now() >= d);
+        for skeleton in skeletons(state.objects.len(), self.goal_object, cfg.max_depth) {
+            if late() {
+                return Err(SolveFailure::Timeout);
+            }
+            if !self.mode_switches_alone(state, &skeleton, rng) {
+                continue;
+            }
+            deepest = deepest.max(SolveFailure::Keyframes);
+            for _ in 0..cfg.attempts {
+                if late() {
+                    return Err(SolveFailure::Timeout);
+                }
+                if !self.keyframes_jointly(state, &skeleton, rng) {
+                    continue;
+                }
+                let mut s = state.clone();
+                let mut steps = Vec::new();
+                let mut failed = None;
+                for &o in &skeleton {
+                    match sub_solve(self.world, &s, o, self.place_for(o), &cfg.sub, rng, stats) {
+                        Ok((step, next)) => {
+                            steps.push(step);
+                            s = next;
+                        }
+                        Err(r) => {
+                            failed = Some(r);
+                            break;
+                        }
+                    }
+                }
+                match failed {
+                    None => return Ok(steps),
+                    Some(r) => {
+                        deepest = match deepest {
+                            SolveFailure::Path(old) => SolveFailure::Path(old.max(r)),
+                            _ => SolveFailure::Path(r),
+                        }
+                    }
+                }
+            }
+        }
+        Err(deepest)
+    }
+}

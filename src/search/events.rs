@@ -1,0 +1,56 @@
+//! What the forward search reports, one event at a time: the GUI stepper, the recorder and the
+//! benchmark consume these; the search knows nothing of them.
+
+use crate::geometry::Vec2;
+use crate::lgp::SolveFailure;
+use crate::plan::Plan;
+use crate::subproblem::{PickPlace, SubFailure};
+
+/// One event of the forward search. Node indices refer to [`super::ForwardSearch::nodes`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum SearchEvent {
+    /// A configuration was selected for expansion.
+    NodeSelected {
+        node: usize,
+        score: f64,
+        visits: u32,
+    },
+    /// The original problem was tried from a configuration.
+    SolveTried {
+        node: usize,
+        result: Result<(), SolveFailure>,
+    },
+    /// `reachable(x, o)` said the agent cannot get to an object.
+    Unreachable { node: usize, object: usize },
+    /// Subgoal candidates for an object: all generated, and those kept (filtered and sampled,
+    /// the trivial subgoal last).
+    SubgoalsProposed {
+        node: usize,
+        object: usize,
+        raw: Vec<Vec2>,
+        kept: Vec<Vec2>,
+    },
+    /// A subproblem was solved and gave a new configuration.
+    SubproblemSolved {
+        from: usize,
+        to: usize,
+        object: usize,
+        z: Vec2,
+        step: PickPlace,
+    },
+    /// A subproblem failed.
+    SubproblemFailed {
+        from: usize,
+        object: usize,
+        z: Vec2,
+        reason: SubFailure,
+    },
+    /// A solved subproblem's configuration was rejected as too similar to others.
+    Rejected { from: usize, object: usize, z: Vec2 },
+    /// The search found a plan; it passed the validator.
+    Solved { node: usize, plan: Plan },
+    /// A plan was found but failed the validator: a bug; the search goes on without it.
+    InvalidPlan { node: usize, reason: String },
+    /// Every configuration was tried twice: no plan.
+    Exhausted,
+}

@@ -1,0 +1,15 @@
+//! Hum: the puzzle's human-demonstrated subgoal positions.
+
+use crate::geometry::Vec2;
+use crate::puzzle::Puzzle;
+
+/// The Hum subgoals meant for `object` (those tied to it and those tied to none), in order.
+pub fn human_candidates(puzzle: &Puzzle, object: usize) -> Vec<Vec2> {
+    let name = &puzzle.objects[object].name;
+    puzzle
+        .hum_subgoals
+        .iter()
+        .filter(|h| h.object.as_ref().is_none_or(|o| o == name))
+        .map(|h| Vec2::from(h.position))
+        .collect()
+}

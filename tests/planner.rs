@@ -1,0 +1,124 @@
+//! The planner end to end: every method solves the project's free-cube and two-block puzzles
+//! with plans that pass the validator, seeds reproduce plans, budgets are kept.
+
+mod common;
+
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+use subgoal::plan::validate;
+use subgoal::puzzle::{self, Puzzle};
+use subgoal::search::{ForwardSearch, SearchConfig, Status, TABLE1};
+
+fn load(name: &str) -> Puzzle {
+    puzzle::load(&common::own(name)).expect("loads").puzzle
+}
+
+fn solve(p: &Puzzle, method: &str, seed: u64, secs: f64) -> (Status, ForwardSearch) {
+    let cfg = SearchConfig::preset(method).expect("a Table I method");
+    let mut s = ForwardSearch::new(p.clone(), cfg, seed);
+    let st = s
+        .run(Some(Instant::now() + Duration::from_secs_f64(secs)), |_| {})
+        .clone();
+    (st, s)
+}
+
+#[test]
+fn every_method_solves_free_cube_and_walled_goal() {
+    for name in ["free-cube", "walled-goal"] {
+        let p = load(name);
+        for method in TABLE1 {
+            let (st, s) = solve(&p, method, 1, 60.0);
+            let Status::Solved(plan) = st else {
+                panic!("{method} did not solve {name}: {:?}", s.counts())
+            };
+            let summary = validate(&p, &plan).unwrap_or_else(|e| panic!("{method} on {name}: {e}"));
+            if name == "walled-goal" {
+                assert!(
+                    summary.carries >= 2,
+                    "{method}: a block must be moved first"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_seed_reproduces_the_identical_plan() {
+    let p = load("walled-goal");
+    let (a, _) = solve(&p, "rnd-fpr", 42, 60.0);
+    let (b, _) = solve(&p, "rnd-fpr", 42, 60.0);
+    let (Status::Solved(a), Status::Solved(b)) = (a, b) else {
+        panic!("both solve")
+    };
+    assert_eq!(a, b);
+}
+
+#[test]
+fn a_walled_in_goal_ends_not_solved_exit_1() {
+    let f = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/goal-walled-in.toml");
+    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args(["solve", f.to_str().expect("utf-8"), "--timeout", "5"])
+        .output()
+        .expect("runs");
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("not solved"));
+}
+
+#[test]
+fn timeout_is_kept_on_a_hard_maze() {
+    let f = common::own("maze-hard");
+    let t = Instant::now();
+    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args(["solve", f.to_str().expect("utf-8"), "--timeout", "1"])
+        .output()
+        .expect("runs");
+    let took = t.elapsed();
+    assert!(matches!(o.status.code(), Some(0 | 1)), "{o:?}");
+    // The budget is one second; allow for start-up and the subproblem under way.
+    assert!(took < Duration::from_secs(5), "took {took:?}");
+}
+
+#[test]
+fn solve_prints_actions_and_writes_a_plan_that_validates() {
+    let dir = std::env::temp_dir().join(format!("subgoal-planner-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let out = dir.join("plan.json");
+    let f = common::own("walled-goal");
+    let bin = env!("CARGO_BIN_EXE_subgoal");
+    let o = Command::new(bin)
+        .args([
+            "solve",
+            f.to_str().expect("utf-8"),
+            "--seed",
+            "3",
+            "--plan-out",
+            out.to_str().expect("utf-8"),
+        ])
+        .output()
+        .expect("runs");
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{text}");
+    assert!(text.contains("1. pick "), "{text}");
+    assert!(text.contains("pick-places"), "{text}");
+    let v = Command::new(bin)
+        .args([
+            "validate",
+            f.to_str().expect("utf-8"),
+            "--plan",
+            out.to_str().expect("utf-8"),
+        ])
+        .output()
+        .expect("runs");
+    assert_eq!(
+        v.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&v.stdout)
+    );
+}
