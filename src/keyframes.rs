@@ -96,7 +96,14 @@ impl Problem<'_> {
         let agent = w.agent_shape();
         // Agent clearance at the pick, with the object where it lies (it is excluded here: the
         // touch row handles it).
+        // Bounding disks apart by more than the aim cannot give an active row.
+        let near = |a: &Convex, pa: Vec2, b: &Convex, pb: Vec2| {
+            (pa - pb).length() < a.bounding_radius() + b.bounding_radius() + AIM
+        };
         for (_, shape, at) in w.obstacles(&self.state.objects, mover) {
+            if !near(agent, p, shape, at) {
+                continue;
+            }
             let sd = agent.distance(p, shape, at);
             if sd.distance < AIM {
                 rows.push(Row {
@@ -110,7 +117,14 @@ impl Problem<'_> {
         let q = p + (z - c);
         let z_free = !matches!(self.place, Place::At(_));
         for (_, shape, at) in w.obstacles(&self.state.objects, mover) {
-            let sd = agent.distance(q, shape, at);
+            let sd = if near(agent, q, shape, at) {
+                agent.distance(q, shape, at)
+            } else {
+                crate::geometry::SignedDistance {
+                    distance: f64::INFINITY,
+                    normal: Vec2::X,
+                }
+            };
             if sd.distance < AIM {
                 let dz = if z_free { -sd.normal } else { Vec2::ZERO };
                 rows.push(Row {
@@ -119,7 +133,7 @@ impl Problem<'_> {
                     dz,
                 });
             }
-            if z_free {
+            if z_free && near(self.object_shape(), z, shape, at) {
                 let so = self.object_shape().distance(z, shape, at);
                 if so.distance < AIM {
                     rows.push(Row {

@@ -89,7 +89,7 @@ fn toml_semantic_errors() {
         "{}\n[[hum]]\nposition = [0.0, 0.0]\nobject = \"ghost\"\n",
         base_toml()
     );
-    assert_eq!(toml_err(&t).field.as_deref(), Some("hum[0].object"));
+    assert_eq!(toml_err(&t).field.as_deref(), Some("hum[2].object"));
 }
 
 fn g_err(text: &str) -> LoadError {

@@ -14,7 +14,9 @@ use crate::geometry::{COLLISION_TOLERANCE, Mover, Obstacle, Vec2, World};
 pub const PLAN_MARGIN: f64 = COLLISION_TOLERANCE / 2.0;
 
 /// Side of the broad-phase buckets, meters.
-const BUCKET: f64 = 0.5;
+const BUCKET: f64 = 0.25;
+/// How far [`CSpace::clearance`] looks, meters: it reports at most this.
+const REACH: f64 = 0.5;
 
 /// One configuration-space obstacle: agent positions within `radius` of `core` collide.
 #[derive(Debug, Clone)]
@@ -31,12 +33,12 @@ pub struct CObstacle {
 pub struct CSpace {
     obstacles: Vec<CObstacle>,
     limits: [f64; 4],
-    /// Broad phase: bucket (ix, iy) -> indices of C-obstacles whose inflated bounds touch it.
-    buckets: std::collections::HashMap<(i64, i64), Vec<usize>>,
-}
-
-fn bucket_of(p: Vec2) -> (i64, i64) {
-    ((p.x / BUCKET).floor() as i64, (p.y / BUCKET).floor() as i64)
+    /// Broad phase: a dense grid of buckets from `grid_lo`, each listing the C-obstacles whose
+    /// inflated bounds, grown by [`REACH`], touch it.
+    buckets: Vec<Vec<u32>>,
+    grid_lo: Vec2,
+    grid_w: i64,
+    grid_h: i64,
 }
 
 impl CSpace {
@@ -67,15 +69,34 @@ impl CSpace {
                 });
             }
         }
-        let mut buckets: std::collections::HashMap<(i64, i64), Vec<usize>> =
-            std::collections::HashMap::new();
+        // The grid covers every obstacle's inflated bounds; outside it nothing is near.
+        let mut lo = Vec2::splat(f64::INFINITY);
+        let mut hi = Vec2::splat(f64::NEG_INFINITY);
+        for o in &obstacles {
+            let (a, b) = o.core.bounds();
+            lo = lo.min(a - Vec2::splat(o.radius + REACH));
+            hi = hi.max(b + Vec2::splat(o.radius + REACH));
+        }
+        if !(lo.is_finite() && hi.is_finite()) {
+            lo = Vec2::ZERO;
+            hi = Vec2::ZERO;
+        }
+        let grid_w = (((hi.x - lo.x) / BUCKET).floor() as i64 + 1).clamp(1, 4096);
+        let grid_h = (((hi.y - lo.y) / BUCKET).floor() as i64 + 1).clamp(1, 4096);
+        let mut buckets = vec![Vec::new(); (grid_w * grid_h) as usize];
+        let cell = |p: Vec2| {
+            (
+                ((p.x - lo.x) / BUCKET).floor() as i64,
+                ((p.y - lo.y) / BUCKET).floor() as i64,
+            )
+        };
         for (i, o) in obstacles.iter().enumerate() {
-            let (lo, hi) = o.core.bounds();
-            let grow = Vec2::splat(o.radius + 1e-9);
-            let (b0, b1) = (bucket_of(lo - grow), bucket_of(hi + grow));
-            for x in b0.0..=b1.0 {
-                for y in b0.1..=b1.1 {
-                    buckets.entry((x, y)).or_default().push(i);
+            let (a, b) = o.core.bounds();
+            let grow = Vec2::splat(o.radius + REACH);
+            let (c0, c1) = (cell(a - grow), cell(b + grow));
+            for x in c0.0.max(0)..=c1.0.min(grid_w - 1) {
+                for y in c0.1.max(0)..=c1.1.min(grid_h - 1) {
+                    buckets[(y * grid_w + x) as usize].push(i as u32);
                 }
             }
         }
@@ -83,6 +104,9 @@ impl CSpace {
             obstacles,
             limits: world.limits(),
             buckets,
+            grid_lo: lo,
+            grid_w,
+            grid_h,
         }
     }
 
@@ -102,28 +126,22 @@ impl CSpace {
         self.limits
     }
 
-    fn candidates(&self, lo: Vec2, hi: Vec2) -> Vec<usize> {
-        let (b0, b1) = (bucket_of(lo), bucket_of(hi));
-        let mut out: Vec<usize> = Vec::new();
-        for x in b0.0..=b1.0 {
-            for y in b0.1..=b1.1 {
-                if let Some(v) = self.buckets.get(&(x, y)) {
-                    out.extend_from_slice(v);
-                }
-            }
+    /// The obstacles within [`REACH`] of the bucket of `p` (none outside the grid).
+    fn near(&self, p: Vec2) -> &[u32] {
+        let x = ((p.x - self.grid_lo.x) / BUCKET).floor() as i64;
+        let y = ((p.y - self.grid_lo.y) / BUCKET).floor() as i64;
+        if x < 0 || y < 0 || x >= self.grid_w || y >= self.grid_h {
+            return &[];
         }
-        out.sort_unstable();
-        out.dedup();
-        out
+        &self.buckets[(y * self.grid_w + x) as usize]
     }
 
     /// Clearance of position `p`: the signed distance of the mover to the nearest obstacle, capped
-    /// at the broad-phase reach (about half a meter), with what is nearest. Limits not included.
+    /// at [`REACH`], with what is nearest. Limits not included.
     pub fn clearance(&self, p: Vec2) -> (f64, Option<Obstacle>) {
-        let mut best = (BUCKET, None);
-        let reach = Vec2::splat(BUCKET);
-        for i in self.candidates(p - reach, p + reach) {
-            let o = &self.obstacles[i];
+        let mut best = (REACH, None);
+        for &i in self.near(p) {
+            let o = &self.obstacles[i as usize];
             let d = o.core.signed_distance(p) - o.radius;
             if d < best.0 {
                 best = (d, Some(o.obstacle));
@@ -143,11 +161,17 @@ impl CSpace {
         if !self.within_limits(a) || !self.within_limits(b) {
             return false;
         }
-        let lo = a.min(b) - Vec2::splat(1e-9);
-        let hi = a.max(b) + Vec2::splat(1e-9);
-        self.candidates(lo, hi).into_iter().all(|i| {
-            let o = &self.obstacles[i];
-            o.core.segment_distance(a, b) - o.radius >= -PLAN_MARGIN
+        // A bucket lists every obstacle within REACH of it, so a piece no longer than REACH /
+        // 2 is fully covered by the bucket of its midpoint.
+        let len = (b - a).length();
+        let pieces = ((len / (REACH / 2.0)).ceil() as usize).max(1);
+        (0..pieces).all(|k| {
+            let p = a + (b - a) * (k as f64 / pieces as f64);
+            let q = a + (b - a) * ((k + 1) as f64 / pieces as f64);
+            self.near((p + q) / 2.0).iter().all(|&i| {
+                let o = &self.obstacles[i as usize];
+                o.core.segment_distance(p, q) - o.radius >= -PLAN_MARGIN
+            })
         })
     }
 }

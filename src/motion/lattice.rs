@@ -47,6 +47,8 @@ struct Open {
     f: f64,
     g: f64,
     node: Node,
+    /// The node it is reached from; the edge is checked lazily, when this entry is popped.
+    parent: Option<Node>,
 }
 
 impl Eq for Open {}
@@ -118,11 +120,81 @@ impl Search<'_> {
         out
     }
 
+    /// The lattice neighbours of a node: 8-connected in its own lattice, and the corners of the
+    /// cell around it in every other lattice.
+    fn neighbours(&self, k: u8, i: i32, j: i32) -> Vec<(u8, i32, i32)> {
+        let here = self.pos(Node::Grid(k, i, j));
+        let mut out = Vec::with_capacity(8 + 4 * self.origins.len());
+        for (di, dj) in [
+            (1, 0),
+            (-1, 0),
+            (0, 1),
+            (0, -1),
+            (1, 1),
+            (1, -1),
+            (-1, 1),
+            (-1, -1),
+        ] {
+            out.push((k, i + di, j + dj));
+        }
+        for (k2, o) in self.origins.iter().enumerate() {
+            if k2 as u8 == k {
+                continue;
+            }
+            let fi = ((here.x - o.x) / self.h).floor() as i32;
+            let fj = ((here.y - o.y) / self.h).floor() as i32;
+            for (di, dj) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                out.push((k2 as u8, fi + di, fj + dj));
+            }
+        }
+        out
+    }
+
     /// Whether the edge between two free lattice nodes `a` (with clearance `ca`) and `b` is free.
     fn edge_free(&self, a: Vec2, ca: f64, b: Vec2) -> bool {
         // The clearance is 1-Lipschitz: an edge shorter than it is free without a check.
         (a - b).length() + PLAN_MARGIN <= ca || self.cs.segment_free(a, b)
     }
+}
+
+/// Lattice nodes the goal-side flood may visit before the forward search takes over.
+const GOAL_POCKET: usize = 3000;
+
+/// Whether the goal lies in a pocket of the free space that the start is not in: a flood from
+/// the goal's lattice nodes that runs out of nodes within `budget` without meeting the start.
+/// Such failures, common when a goal is walled in, then cost a small flood instead of a search
+/// of the whole free space around the start.
+fn goal_enclosed(
+    s: &mut Search<'_>,
+    to_goal: &FxHashMap<(u8, i32, i32), f64>,
+    budget: usize,
+) -> bool {
+    let start = s.start;
+    let mut seen: rustc_hash::FxHashSet<(u8, i32, i32)> = to_goal.keys().copied().collect();
+    let mut queue: std::collections::VecDeque<(u8, i32, i32)> = seen.iter().copied().collect();
+    let mut visited = 0usize;
+    while let Some((k, i, j)) = queue.pop_front() {
+        visited += 1;
+        if visited > budget {
+            return false;
+        }
+        let here = s.pos(Node::Grid(k, i, j));
+        if (here - start).length() <= 3.0 * s.h && s.cs.segment_free(here, start) {
+            return false;
+        }
+        let ck = s.node_clearance(k, i, j);
+        for n in s.neighbours(k, i, j) {
+            if seen.contains(&n) || !s.free_node(n.0, n.1, n.2) {
+                continue;
+            }
+            let p = s.pos(Node::Grid(n.0, n.1, n.2));
+            if s.edge_free(here, ck, p) {
+                seen.insert(n);
+                queue.push_back(n);
+            }
+        }
+    }
+    true
 }
 
 /// A collision-free polyline from `start` to `goal` on lattices of `cfg.step` with the given
@@ -170,20 +242,90 @@ pub fn lattice_path(
         return None;
     }
 
-    let mut g_cost: FxHashMap<Node, f64> = FxHashMap::default();
+    // Most queries succeed within a short search; when one does not, a small flood from the goal
+    // tells whether the goal is in a pocket the start cannot reach before the full search runs.
+    match astar(&mut s, &to_goal, QUICK.min(cfg.max_expansions)) {
+        Ok(found) => return found,
+        Err(BudgetHit) if QUICK >= cfg.max_expansions => return None,
+        Err(BudgetHit) => {}
+    }
+    if goal_enclosed(&mut s, &to_goal, GOAL_POCKET) {
+        return None;
+    }
+    astar(&mut s, &to_goal, cfg.max_expansions).unwrap_or(None)
+}
+
+/// Expansions of the first, short search.
+const QUICK: usize = 1500;
+
+/// The search stopped at its expansion budget.
+struct BudgetHit;
+
+/// Lazy A* from the start to the goal: `Ok(Some(path))`, `Ok(None)` when the reachable lattice
+/// is exhausted, `Err` at the budget.
+fn astar(
+    s: &mut Search<'_>,
+    to_goal: &FxHashMap<(u8, i32, i32), f64>,
+    budget: usize,
+) -> Result<Option<Vec<Vec2>>, BudgetHit> {
+    let (cs, start, goal) = (s.cs, s.start, s.goal);
+    // Lazy A*: successors are queued without their edge check, which runs when an entry is
+    // popped; most queued entries are never popped, so most edges are never checked. When a
+    // popped edge fails, the node is offered again from its other closed neighbours, so the
+    // search stays complete.
     let mut parent: FxHashMap<Node, Node> = FxHashMap::default();
+    let mut closed: FxHashMap<Node, f64> = FxHashMap::default();
+    let mut best: FxHashMap<Node, f64> = FxHashMap::default();
+    let mut failed: rustc_hash::FxHashSet<(Node, Node)> = rustc_hash::FxHashSet::default();
     let mut open = BinaryHeap::new();
-    g_cost.insert(Node::Start, 0.0);
     open.push(Open {
         f: (goal - start).length(),
         g: 0.0,
         node: Node::Start,
+        parent: None,
     });
     let mut expansions = 0usize;
 
-    while let Some(Open { g, node, .. }) = open.pop() {
-        if g > g_cost.get(&node).copied().unwrap_or(f64::INFINITY) {
-            continue; // stale entry
+    while let Some(Open {
+        g,
+        node,
+        parent: from,
+        ..
+    }) = open.pop()
+    {
+        if closed.contains_key(&node) || best.get(&node).is_some_and(|b| *b < g) {
+            continue;
+        }
+        if let (Some(m @ Node::Grid(pk, pi, pj)), Node::Grid(k, i, j)) = (from, node) {
+            let a = s.pos(m);
+            let ca = s.node_clearance(pk, pi, pj);
+            if !s.edge_free(a, ca, s.pos(node)) {
+                failed.insert((m, node));
+                best.remove(&node);
+                let here = s.pos(node);
+                for (k2, i2, j2) in s.neighbours(k, i, j) {
+                    let m2 = Node::Grid(k2, i2, j2);
+                    if let Some(g2) = closed.get(&m2)
+                        && !failed.contains(&(m2, node))
+                    {
+                        let ng = g2 + (s.pos(m2) - here).length();
+                        if best.get(&node).is_none_or(|b| ng < *b) {
+                            best.insert(node, ng);
+                            open.push(Open {
+                                f: ng + (here - goal).length(),
+                                g: ng,
+                                node,
+                                parent: Some(m2),
+                            });
+                        }
+                    }
+                }
+                continue;
+            }
+        }
+        closed.insert(node, g);
+        if let Some(f) = from {
+            parent.insert(node, f);
         }
         if node == Node::Goal {
             let mut path = vec![goal];
@@ -193,11 +335,11 @@ pub fn lattice_path(
                 cur = p;
             }
             path.reverse();
-            return Some(shortcut(cs, &path));
+            return Ok(Some(shortcut(cs, &path)));
         }
         expansions += 1;
-        if expansions > cfg.max_expansions {
-            return None;
+        if expansions > budget {
+            return Err(BudgetHit);
         }
         let here = s.pos(node);
         let mut succ: Vec<(Node, f64)> = Vec::with_capacity(16);
@@ -213,41 +355,13 @@ pub fn lattice_path(
                 }
             }
             Node::Grid(k, i, j) => {
-                let ck = s.node_clearance(k, i, j);
                 if let Some(d) = to_goal.get(&(k, i, j)) {
                     succ.push((Node::Goal, *d));
                 }
-                let mut cands: Vec<(u8, i32, i32)> = Vec::with_capacity(16);
-                for (di, dj) in [
-                    (1, 0),
-                    (-1, 0),
-                    (0, 1),
-                    (0, -1),
-                    (1, 1),
-                    (1, -1),
-                    (-1, 1),
-                    (-1, -1),
-                ] {
-                    cands.push((k, i + di, j + dj));
-                }
-                // Hops to the other lattices: the corners of the cell around this node.
-                for (k2, o) in s.origins.clone().iter().enumerate() {
-                    if k2 as u8 == k {
-                        continue;
-                    }
-                    let fi = ((here.x - o.x) / h).floor() as i32;
-                    let fj = ((here.y - o.y) / h).floor() as i32;
-                    for (di, dj) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-                        cands.push((k2 as u8, fi + di, fj + dj));
-                    }
-                }
-                for (k2, i2, j2) in cands {
-                    if !s.free_node(k2, i2, j2) {
-                        continue;
-                    }
-                    let p = s.pos(Node::Grid(k2, i2, j2));
-                    if s.edge_free(here, ck, p) {
-                        succ.push((Node::Grid(k2, i2, j2), (p - here).length()));
+                for (k2, i2, j2) in s.neighbours(k, i, j) {
+                    let n = Node::Grid(k2, i2, j2);
+                    if !closed.contains_key(&n) && s.free_node(k2, i2, j2) {
+                        succ.push((n, (s.pos(n) - here).length()));
                     }
                 }
             }
@@ -255,16 +369,16 @@ pub fn lattice_path(
         }
         for (n, cost) in succ {
             let ng = g + cost;
-            if ng < g_cost.get(&n).copied().unwrap_or(f64::INFINITY) {
-                g_cost.insert(n, ng);
-                parent.insert(n, node);
+            if best.get(&n).is_none_or(|b| ng < *b) {
+                best.insert(n, ng);
                 open.push(Open {
                     f: ng + (s.pos(n) - goal).length(),
                     g: ng,
                     node: n,
+                    parent: Some(node),
                 });
             }
         }
     }
-    None
+    Ok(None)
 }
