@@ -1,8 +1,8 @@
 //! `solve` P(x, g): an MBTS-style tree search over pick-place skeletons, the baseline of the
 //! paper and the inner solver of the forward subproblem search.
 //!
-//! A skeleton is a sequence of objects to move: any other objects first (each put anywhere
-//! free), the goal object last (into the goal region). Skeletons are tried shortest first, each
+//! A skeleton is a sequence of objects to move: any objects first (each put anywhere free, the
+//! goal object included, which is a regrasp), the goal object last (into the goal region). Skeletons are tried shortest first, each
 //! under bounds of increasing cost, as in multi-bound tree search: each mode switch alone
 //! (every object of the skeleton can be grasped, the goal object fits in the goal region), then
 //! the keyframes of the whole skeleton jointly, then the paths.
@@ -63,16 +63,18 @@ impl std::fmt::Display for SolveFailure {
     }
 }
 
-/// The skeletons over `n` objects with goal object `goal`, shortest first, up to `depth`.
+/// The skeletons over `n` objects with goal object `goal`, shortest first, up to `depth`
+/// pick-places: any objects first (each put anywhere free; the goal object too, which is a
+/// regrasp), the goal object last. No object is moved twice in a row, except the goal object,
+/// whose last move is into the goal region.
 pub fn skeletons(n: usize, goal: usize, depth: usize) -> Vec<Vec<usize>> {
-    let others: Vec<usize> = (0..n).filter(|&i| i != goal).collect();
     let mut out = vec![vec![goal]];
     let mut frontier: Vec<Vec<usize>> = vec![vec![]];
     for _ in 1..depth.max(1) {
         let mut next = Vec::new();
         for prefix in &frontier {
-            for &o in &others {
-                if !prefix.contains(&o) {
+            for o in 0..n {
+                if prefix.last() != Some(&o) {
                     let mut s = prefix.clone();
                     s.push(o);
                     next.push(s);
@@ -99,8 +101,10 @@ pub struct Solver<'a> {
 }
 
 impl Solver<'_> {
-    fn place_for(&self, object: usize) -> Place {
-        if object == self.goal_object {
+    /// Where the `k`-th move of a skeleton of `len` moves puts its object: the goal region for
+    /// the last move, anywhere free before.
+    fn place_for(&self, k: usize, len: usize) -> Place {
+        if k + 1 == len {
             Place::InRegion(self.goal)
         } else {
             Place::Anywhere(self.bounds)
@@ -134,8 +138,9 @@ impl Solver<'_> {
     /// Bound 2: keyframes for the whole skeleton, chained without paths.
     fn keyframes_jointly(&self, state: &State, skeleton: &[usize], rng: &mut impl Rng) -> bool {
         let mut s = state.clone();
-        for &o in skeleton {
-            let (k, _) = keyframes::keyframes(self.world, &s, o, self.place_for(o), 6, rng);
+        for (i, &o) in skeleton.iter().enumerate() {
+            let (k, _) =
+                keyframes::keyframes(self.world, &s, o, self.place_for(i, skeleton.len()), 6, rng);
             let Some(k) = k.first() else { return false };
             s = s.with_moved(o, k.object_at, k.place);
         }
@@ -172,8 +177,16 @@ impl Solver<'_> {
                 let mut s = state.clone();
                 let mut steps = Vec::new();
                 let mut failed = None;
-                for &o in &skeleton {
-                    match sub_solve(self.world, &s, o, self.place_for(o), &cfg.sub, rng, stats) {
+                for (i, &o) in skeleton.iter().enumerate() {
+                    match sub_solve(
+                        self.world,
+                        &s,
+                        o,
+                        self.place_for(i, skeleton.len()),
+                        &cfg.sub,
+                        rng,
+                        stats,
+                    ) {
                         Ok((step, next)) => {
                             steps.push(step);
                             s = next;

@@ -40,6 +40,9 @@ pub struct Args {
     /// Motion planner: lattice (exact, scene-aligned) or rrt (RRT-Connect).
     #[arg(long, default_value = "lattice", value_parser = ["lattice", "rrt"])]
     planner: String,
+    /// A demonstration file with Hum subgoals for the scene (see docs/puzzle-format.md).
+    #[arg(long)]
+    demos: Option<PathBuf>,
     /// Print every event of the search as it happens.
     #[arg(short, long)]
     verbose: bool,
@@ -112,7 +115,10 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     }
     let loaded = puzzle::load(&args.puzzle)?;
     super::print_warnings(&loaded.warnings);
-    let p = loaded.puzzle;
+    let mut p = loaded.puzzle;
+    if let Some(d) = &args.demos {
+        subgoal::puzzle::Demos::load(d)?.apply(&mut p, d)?;
+    }
     let cfg = config(
         &args.method,
         args.no_filter,

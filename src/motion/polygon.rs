@@ -218,6 +218,10 @@ mod tests {
         let m = Polygon::minkowski(&a, Vec2::new(1.0, 0.0), &b, Vec2::ZERO);
         assert_eq!(m.vertices().len(), 4);
         let (lo, hi) = m.bounds();
-        assert!((lo - Vec2::new(0.4, -0.3)).length() < 1e-12 && (hi - Vec2::new(1.6, 0.3)).length() < 1e-12, "{lo} {hi}");
+        assert!(
+            (lo - Vec2::new(0.4, -0.3)).length() < 1e-12
+                && (hi - Vec2::new(1.6, 0.3)).length() < 1e-12,
+            "{lo} {hi}"
+        );
     }
 }

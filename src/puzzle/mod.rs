@@ -1,11 +1,13 @@
 //! Puzzles: the model, its validation and its files (native TOML, RAI `.g` import/export).
 
+mod demos;
 mod error;
 mod model;
 pub mod rai;
 mod toml_format;
 mod validate;
 
+pub use demos::Demos;
 pub use error::{LoadError, line_column};
 pub use model::{Agent, Color, GoalRegion, HumSubgoal, Object, Puzzle, RoundedBox, Wall};
 pub use toml_format::{

@@ -1,0 +1,144 @@
+//! Criterion benchmarks of the motion planners on fixed queries and of sub_solve.
+//! Run with `cargo bench --bench planner`.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use subgoal::geometry::{Grasp, Mover, Vec2, World};
+use subgoal::keyframes::Place;
+use subgoal::motion::{self, MotionConfig, Planner};
+use subgoal::puzzle::{self, Puzzle};
+use subgoal::state::State;
+use subgoal::subproblem::{SubSolveConfig, SubStats, sub_solve};
+
+fn own(name: &str) -> Puzzle {
+    let f = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("puzzles")
+        .join(format!("{name}.toml"));
+    puzzle::load(&f).expect("the project's puzzles load").puzzle
+}
+
+fn motion_queries(c: &mut Criterion) {
+    let lattice = MotionConfig::default();
+    let rrt = MotionConfig {
+        planner: Planner::RrtConnect,
+        ..MotionConfig::default()
+    };
+    // The agent through a gap exactly its width.
+    let p = own("keyhole");
+    let w = World::new(&p);
+    let x = State::start(&p);
+    c.bench_function("lattice/keyhole agent through the 0.4 m gap", |b| {
+        b.iter(|| {
+            let mut rng = ChaCha8Rng::seed_from_u64(0);
+            black_box(
+                motion::plan(
+                    &w,
+                    &x.objects,
+                    Mover::Free,
+                    x.agent,
+                    Vec2::new(1.0, -1.5),
+                    &lattice,
+                    &mut rng,
+                )
+                .is_ok(),
+            )
+        })
+    });
+    // Across the hard maze: eight half-meter doors.
+    let p = own("maze-hard");
+    let w = World::new(&p);
+    let x = State::start(&p);
+    c.bench_function("lattice/maze-hard agent across the rooms", |b| {
+        b.iter(|| {
+            let mut rng = ChaCha8Rng::seed_from_u64(0);
+            black_box(
+                motion::plan(
+                    &w,
+                    &x.objects,
+                    Mover::Free,
+                    x.agent,
+                    Vec2::new(-1.5, 1.5),
+                    &lattice,
+                    &mut rng,
+                )
+                .is_ok(),
+            )
+        })
+    });
+    // Carrying the cube out of the closed room through its door.
+    let p = own("closed-room");
+    let w = World::new(&p);
+    let x = State::start(&p);
+    let agent = x.objects[0] + Vec2::new(0.35, 0.0);
+    let carry = Mover::Carry(Grasp {
+        object: 0,
+        offset: x.objects[0] - agent,
+    });
+    c.bench_function("lattice/closed-room carry out of the door", |b| {
+        b.iter(|| {
+            let mut rng = ChaCha8Rng::seed_from_u64(0);
+            black_box(
+                motion::plan(
+                    &w,
+                    &x.objects,
+                    carry,
+                    agent,
+                    Vec2::new(1.5, 1.2),
+                    &lattice,
+                    &mut rng,
+                )
+                .is_ok(),
+            )
+        })
+    });
+    // An open query for RRT-Connect.
+    let p = own("free-cube");
+    let w = World::new(&p);
+    let x = State::start(&p);
+    c.bench_function("rrt-connect/free-cube agent across the arena", |b| {
+        b.iter(|| {
+            let mut rng = ChaCha8Rng::seed_from_u64(0);
+            black_box(
+                motion::plan(
+                    &w,
+                    &x.objects,
+                    Mover::Free,
+                    x.agent,
+                    Vec2::new(-1.5, -1.5),
+                    &rrt,
+                    &mut rng,
+                )
+                .is_ok(),
+            )
+        })
+    });
+}
+
+fn subproblems(c: &mut Criterion) {
+    let cfg = SubSolveConfig::default();
+    for name in ["free-cube", "walled-goal"] {
+        let p = own(name);
+        let w = World::new(&p);
+        let x = State::start(&p);
+        let gi = p.goal_object().expect("a goal object");
+        let target = if name == "free-cube" {
+            Place::InRegion(p.goal)
+        } else {
+            Place::At(Vec2::new(0.5, -0.5))
+        };
+        c.bench_function(&format!("sub_solve/{name}"), |b| {
+            b.iter(|| {
+                let mut rng = ChaCha8Rng::seed_from_u64(1);
+                let mut stats = SubStats::default();
+                black_box(sub_solve(&w, &x, gi, target, &cfg, &mut rng, &mut stats).is_ok())
+            })
+        });
+    }
+}
+
+criterion_group!(benches, motion_queries, subproblems);
+criterion_main!(benches);
