@@ -5,7 +5,7 @@ use std::time::{Duration, Instant};
 
 use subgoal::motion::Planner;
 use subgoal::plan::{Plan, Segment, validate};
-use subgoal::puzzle::{self, Puzzle};
+use subgoal::puzzle;
 use subgoal::search::{ForwardSearch, Method, SearchConfig, SearchEvent, Status};
 
 /// Solve a puzzle (.toml or .g) and print the plan as actions.
@@ -82,7 +82,7 @@ pub fn config(
     cfg
 }
 
-fn describe(p: &Puzzle, plan: &Plan) -> Vec<String> {
+fn describe(plan: &Plan) -> Vec<String> {
     let mut out = Vec::new();
     for seg in &plan.segments {
         if let Segment::Carry {
@@ -91,12 +91,10 @@ fn describe(p: &Puzzle, plan: &Plan) -> Vec<String> {
             path,
         } = seg
         {
-            let i = p.object_index(object).unwrap_or(0);
             let start = path.first().copied().unwrap_or([0.0, 0.0]);
             let end = path.last().copied().unwrap_or(start);
             let angle = (-grasp[1]).atan2(-grasp[0]).to_degrees();
             let at = [end[0] + grasp[0], end[1] + grasp[1]];
-            let _ = i;
             out.push(format!(
                 "pick {object} from {angle:.0} deg (agent at ({:.3}, {:.3})), place it at ({:.3}, {:.3})",
                 start[0], start[1], at[0], at[1]
@@ -158,7 +156,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             let summary = validate(&p, &plan)
                 .map_err(|e| anyhow::anyhow!("internal error: the plan found is invalid: {e}"))?;
             println!("solved {} with {name} (seed {}):", p.name, args.seed);
-            for (k, line) in describe(&p, &plan).iter().enumerate() {
+            for (k, line) in describe(&plan).iter().enumerate() {
                 println!("  {}. {line}", k + 1);
             }
             println!(
