@@ -44,6 +44,10 @@ pub struct SearchConfig {
     /// Size of the random subset of (filtered) candidates tried per object, besides the trivial
     /// subgoal.
     pub subset: usize,
+    /// Nudges: besides the trivial subgoal, every proposal for the goal object includes it moved
+    /// by each offset of a 7 x 7 grid (0, ±2.5, ±5, ±10 cm). Some passages are only passed by
+    /// inching the object a few centimeters per regrasp (the benchmark's Maze).
+    pub nudges: bool,
     /// Lattice expansions allowed to `reachable(x, o)`.
     pub reach_budget: usize,
     /// Cell of the Btl grid graph, meters.
@@ -67,9 +71,10 @@ impl Default for SearchConfig {
             reject: true,
             candidates: 100,
             subset: 4,
+            nudges: true,
             reach_budget: 60_000,
             btl_cell: 0.1,
-            reject_cell: 0.2,
+            reject_cell: 0.025,
             inner: SolveConfig {
                 max_depth: 1,
                 attempts: 1,

@@ -35,6 +35,8 @@ use crate::subproblem::{PickPlace, SubStats, sub_solve, to_plan};
 
 /// How many times a configuration may be expanded.
 pub const MAX_VISITS: u32 = 2;
+/// Offsets of the nudge subgoals along each axis, meters.
+pub const NUDGE_STEPS: [f64; 7] = [-0.1, -0.05, -0.025, 0.0, 0.025, 0.05, 0.1];
 /// Restarts of the baseline alone before it gives up (each is a full skeleton search).
 pub const MBTS_RESTARTS: usize = 25;
 
@@ -178,7 +180,7 @@ impl ForwardSearch {
     }
 
     /// `select_node`: among the configurations tried least often (and fewer than twice), the best
-    /// scoring (Prio) or a random one.
+    /// scoring (Prio; ties to the goal object nearer the goal) or a random one.
     fn select_node(&mut self) -> Option<usize> {
         let least = self
             .nodes
@@ -190,10 +192,15 @@ impl ForwardSearch {
             .filter(|&i| self.nodes[i].visits == least)
             .collect();
         if self.cfg.prio {
+            // s(x) has few levels: ties go to the goal object nearer the goal, then to the older
+            // configuration.
+            let g = Vec2::from(self.puzzle.goal.center);
+            let dist = |i: usize| (self.nodes[i].state.objects[self.goal_object] - g).length();
             open.iter().copied().max_by(|&a, &b| {
                 self.nodes[a]
                     .score
                     .total_cmp(&self.nodes[b].score)
+                    .then(dist(b).total_cmp(&dist(a)))
                     .then(b.cmp(&a))
             })
         } else {
@@ -263,7 +270,17 @@ impl ForwardSearch {
         };
         pool.shuffle(&mut self.rng);
         pool.truncate(self.cfg.subset);
-        pool.push(x.objects[o]);
+        let here = x.objects[o];
+        if self.cfg.nudges && o == self.goal_object {
+            for dx in NUDGE_STEPS {
+                for dy in NUDGE_STEPS {
+                    if dx != 0.0 || dy != 0.0 {
+                        pool.push(here + Vec2::new(dx, dy));
+                    }
+                }
+            }
+        }
+        pool.push(here);
         (raw, pool)
     }
 
