@@ -76,7 +76,7 @@ impl Default for SearchConfig {
             btl_cell: 0.1,
             reject_cell: 0.025,
             inner: SolveConfig {
-                max_depth: 1,
+                max_depth: 2,
                 attempts: 1,
                 sub: SubSolveConfig::default(),
             },
