@@ -79,3 +79,13 @@ fn random_puzzles_give_valid_plans_or_none() {
     // Most of these open scenes are easy; a search that never succeeds is broken.
     assert!(solved > tried / 2, "solved {solved} of {tried}");
 }
+
+#[test]
+fn a_puzzle_without_objects_is_exhausted_not_a_panic() {
+    let mut p = puzzle::load(&common::own("free-cube"))
+        .expect("loads")
+        .puzzle;
+    p.objects.clear();
+    let mut s = ForwardSearch::new(p, SearchConfig::default(), 0);
+    assert_eq!(s.run(None, |_| {}), &Status::Exhausted);
+}

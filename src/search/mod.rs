@@ -116,7 +116,12 @@ impl ForwardSearch {
             deadline: None,
             puzzle,
         };
-        let score = s.score_of(&x0);
+        // A puzzle without a goal object is exhausted from the start and never scored.
+        let score = if x0.objects.len() > goal_object {
+            s.score_of(&x0)
+        } else {
+            0.0
+        };
         s.note_similar(&x0);
         s.nodes.push(Node {
             state: x0,

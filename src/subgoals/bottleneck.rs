@@ -14,6 +14,10 @@ use crate::geometry::{Vec2, World};
 use crate::keyframes::object_fits;
 use crate::state::State;
 
+/// Most cells along a side of the grid graph (a scene with huge limits and no walls is cut to
+/// this).
+const MAX_SIDE: usize = 400;
+
 /// The paths density over a grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DensityGrid {
@@ -86,8 +90,8 @@ pub fn paths_density(
     source_radius: f64,
 ) -> DensityGrid {
     let [x0, x1, y0, y1] = bounds;
-    let width = (((x1 - x0) / cell).floor() as usize).max(1);
-    let height = (((y1 - y0) / cell).floor() as usize).max(1);
+    let width = (((x1 - x0) / cell).floor() as usize).clamp(1, MAX_SIDE);
+    let height = (((y1 - y0) / cell).floor() as usize).clamp(1, MAX_SIDE);
     let origin = Vec2::new(x0 + cell / 2.0, y0 + cell / 2.0);
     let n = width * height;
     let at = |k: usize| origin + Vec2::new((k % width) as f64, (k / width) as f64) * cell;
