@@ -80,6 +80,23 @@ pub fn sub_solve(
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
+    let free = CSpace::new(world, &state.objects, Mover::Free);
+    sub_solve_in(world, &free, state, object, place, cfg, rng, stats)
+}
+
+/// [`sub_solve`] with the free agent's C-space of `state` built beforehand: several subproblems
+/// from one configuration share it.
+#[allow(clippy::too_many_arguments)]
+pub fn sub_solve_in(
+    world: &World,
+    free: &CSpace,
+    state: &State,
+    object: usize,
+    place: Place,
+    cfg: &SubSolveConfig,
+    rng: &mut impl Rng,
+    stats: &mut SubStats,
+) -> Result<(PickPlace, State), SubFailure> {
     if let Place::At(z) = place
         && !keyframes::object_fits(world, state, object, z)
     {
@@ -101,12 +118,11 @@ pub fn sub_solve(
     if distinct.is_empty() {
         return Err(SubFailure::NoFeasibleKeyframe);
     }
-    let free = CSpace::new(world, &state.objects, Mover::Free);
     let mut worst = SubFailure::NoFeasibleKeyframe;
     for k in distinct.into_iter().take(cfg.max_grasps) {
         stats.motion_queries += 1;
         let approach =
-            match motion::plan_in(&free, Mover::Free, state.agent, k.pick, &cfg.motion, rng) {
+            match motion::plan_in(free, Mover::Free, state.agent, k.pick, &cfg.motion, rng) {
                 Ok(p) => p,
                 Err(_) => {
                     worst = worst.max(SubFailure::NoPathToGrasp);

@@ -16,6 +16,18 @@ use super::cspace::{CSpace, PLAN_MARGIN};
 use super::shortcut::shortcut;
 use crate::geometry::Vec2;
 
+/// Offsets of the 8 neighbours of a grid cell.
+pub const NEIGHBOURS_8: [(i32, i32); 8] = [
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+];
+
 /// Settings of the lattice planner.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LatticeConfig {
@@ -125,16 +137,7 @@ impl Search<'_> {
     fn neighbours(&self, k: u8, i: i32, j: i32) -> Vec<(u8, i32, i32)> {
         let here = self.pos(Node::Grid(k, i, j));
         let mut out = Vec::with_capacity(8 + 4 * self.origins.len());
-        for (di, dj) in [
-            (1, 0),
-            (-1, 0),
-            (0, 1),
-            (0, -1),
-            (1, 1),
-            (1, -1),
-            (-1, 1),
-            (-1, -1),
-        ] {
+        for (di, dj) in NEIGHBOURS_8 {
             out.push((k, i + di, j + dj));
         }
         for (k2, o) in self.origins.iter().enumerate() {

@@ -12,7 +12,7 @@ mod rrt;
 mod shortcut;
 
 pub use cspace::{CObstacle, CSpace, PLAN_MARGIN};
-pub use lattice::{LatticeConfig, lattice_path};
+pub use lattice::{LatticeConfig, NEIGHBOURS_8, lattice_path};
 pub use polygon::Polygon;
 pub use rrt::{RrtConfig, rrt_connect};
 pub use shortcut::{length, shortcut};

@@ -23,15 +23,7 @@ struct File {
     format: u32,
     scene: String,
     #[serde(default)]
-    hum: Vec<FileHum>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FileHum {
-    position: [f64; 2],
-    #[serde(default)]
-    object: Option<String>,
+    hum: Vec<HumSubgoal>,
 }
 
 /// Demonstrations read from a file: the scene's file name and the subgoals, in order.
@@ -66,14 +58,7 @@ impl Demos {
         }
         Ok(Demos {
             scene: f.scene,
-            subgoals: f
-                .hum
-                .into_iter()
-                .map(|h| HumSubgoal {
-                    position: h.position,
-                    object: h.object,
-                })
-                .collect(),
+            subgoals: f.hum,
         })
     }
 

@@ -31,7 +31,7 @@ use crate::plan::{Plan, validate};
 use crate::puzzle::Puzzle;
 use crate::state::State;
 use crate::subgoals;
-use crate::subproblem::{PickPlace, SubStats, sub_solve, to_plan};
+use crate::subproblem::{PickPlace, SubStats, sub_solve_in, to_plan};
 
 /// How many times a configuration may be expanded.
 pub const MAX_VISITS: u32 = 2;
@@ -370,6 +370,8 @@ impl ForwardSearch {
             }),
         }
 
+        // One free-agent C-space of x serves every subproblem from it.
+        let free = CSpace::new(&self.world, &x.objects, Mover::Free);
         for o in 0..x.objects.len() {
             if self.late() {
                 break;
@@ -392,8 +394,9 @@ impl ForwardSearch {
                 self.counts.subproblems += 1;
                 let sub_cfg = self.cfg.sub;
                 let mut stats = self.counts.sub;
-                let r = sub_solve(
+                let r = sub_solve_in(
                     &self.world,
+                    &free,
                     &x,
                     o,
                     Place::At(z),

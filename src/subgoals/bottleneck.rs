@@ -105,17 +105,8 @@ pub fn paths_density(
     let neighbours = |k: usize| {
         let (i, j) = ((k % width) as i64, (k / width) as i64);
         let mut v = Vec::with_capacity(8);
-        for (di, dj) in [
-            (1, 0),
-            (-1, 0),
-            (0, 1),
-            (0, -1),
-            (1, 1),
-            (1, -1),
-            (-1, 1),
-            (-1, -1),
-        ] {
-            let (a, b) = (i + di, j + dj);
+        for (di, dj) in crate::motion::NEIGHBOURS_8 {
+            let (a, b) = (i + i64::from(di), j + i64::from(dj));
             if a >= 0 && b >= 0 && (a as usize) < width && (b as usize) < height {
                 let cost = if di != 0 && dj != 0 {
                     std::f64::consts::SQRT_2
