@@ -19,11 +19,13 @@
 //! # }
 //! ```
 
+pub mod bench;
 pub mod fsutil;
 pub mod geometry;
 pub mod keyframes;
 pub mod lgp;
 pub mod motion;
+pub mod pcg;
 pub mod plan;
 pub mod puzzle;
 pub mod search;

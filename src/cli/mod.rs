@@ -1,8 +1,10 @@
 //! Subcommands of the `subgoal` binary. Each returns its process exit code; errors meant for
 //! people are printed to stderr here, never as panics.
 
+mod bench;
 mod check;
 mod convert;
+mod generate;
 mod solve;
 mod validate;
 
@@ -27,6 +29,8 @@ enum Command {
     Export(convert::ExportArgs),
     Validate(validate::Args),
     Solve(solve::Args),
+    Gen(generate::Args),
+    Bench(bench::Args),
 }
 
 /// Parses the command line and runs the chosen subcommand.
@@ -45,6 +49,8 @@ pub fn run() -> ExitCode {
         Command::Export(a) => convert::export(a),
         Command::Validate(a) => validate::run(a),
         Command::Solve(a) => solve::run(a),
+        Command::Gen(a) => generate::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     match result {
         Ok(code) => ExitCode::from(code),

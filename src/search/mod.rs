@@ -74,6 +74,9 @@ pub struct Counts {
     /// Attempts of the original problem.
     pub solves: usize,
     pub sub: SubStats,
+    /// Wall-clock time spent computing raw subgoal candidates (the Btl paths density, Rnd
+    /// sampling, Hum lookup), so that Btl can be reported with and without it.
+    pub subgoal_time: std::time::Duration,
 }
 
 /// The forward subproblem search on one puzzle.
@@ -242,6 +245,7 @@ impl ForwardSearch {
 
     /// `propose_subgoals(x, o)`: (raw candidates, kept ones with the trivial subgoal last).
     fn propose(&mut self, x: &State, o: usize) -> (Vec<Vec2>, Vec<Vec2>) {
+        let t0 = Instant::now();
         let raw = match self.cfg.method {
             crate::search::Method::Rnd | crate::search::Method::Mbts => {
                 subgoals::random_candidates(
@@ -260,6 +264,7 @@ impl ForwardSearch {
             }
             crate::search::Method::Hum => subgoals::human_candidates(&self.puzzle, o),
         };
+        self.counts.subgoal_time += t0.elapsed();
         let mut pool = if self.cfg.filter {
             subgoals::filter(
                 &self.world,

@@ -1,0 +1,100 @@
+//! Running one job: a search on a scene with a method, a seed and a time budget.
+
+use std::time::{Duration, Instant};
+
+use crate::plan::validate;
+use crate::search::{ForwardSearch, Status};
+
+use super::BenchError;
+use super::jobs::{Job, Scene, config_of};
+use super::record::{RunRecord, SCHEMA};
+
+/// The machine a bench runs on, as recorded with every run.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Machine {
+    pub version: String,
+    pub host: String,
+    pub cpu: String,
+}
+
+impl Machine {
+    /// This machine: the crate version, the host name and the CPU model (from the OS, or
+    /// `unknown`).
+    pub fn this() -> Self {
+        let host = std::fs::read_to_string("/etc/hostname")
+            .ok()
+            .map(|s| s.trim().to_string())
+            .filter(|s| !s.is_empty())
+            .or_else(|| std::env::var("HOSTNAME").ok())
+            .unwrap_or_else(|| "unknown".into());
+        let cpu = std::fs::read_to_string("/proc/cpuinfo")
+            .ok()
+            .and_then(|t| {
+                t.lines()
+                    .find(|l| l.starts_with("model name"))
+                    .and_then(|l| l.split_once(':'))
+                    .map(|(_, v)| v.trim().to_string())
+            })
+            .unwrap_or_else(|| "unknown".into());
+        Self {
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            host,
+            cpu,
+        }
+    }
+}
+
+/// Runs one job to its end or its time budget (`timeout`, seconds). A reported solution is the
+/// search's validated plan, re-checked here once more.
+pub fn run_job(
+    scene: &Scene,
+    job: &Job,
+    timeout: f64,
+    machine: &Machine,
+) -> Result<RunRecord, BenchError> {
+    let cfg = config_of(job.method)?;
+    let t0 = Instant::now();
+    let mut search = ForwardSearch::new(scene.puzzle.clone(), cfg, job.seed);
+    let status = search
+        .run(Some(t0 + Duration::from_secs_f64(timeout)), |_| {})
+        .clone();
+    let time = t0.elapsed().as_secs_f64();
+    let counts = search.counts();
+    let (solved, outcome, path_length, pick_places) = match &status {
+        Status::Solved(plan) => {
+            let summary = validate(&scene.puzzle, plan).map_err(|e| BenchError::InvalidPlan {
+                scene: scene.name.clone(),
+                method: job.method.to_string(),
+                seed: job.seed,
+                reason: e.to_string(),
+            })?;
+            (true, "solved", Some(summary.length), Some(summary.carries))
+        }
+        Status::Exhausted => (false, "exhausted", None, None),
+        Status::Running => (false, "timeout", None, None),
+    };
+    Ok(RunRecord {
+        schema: SCHEMA,
+        scene: scene.name.clone(),
+        file: scene.file.display().to_string(),
+        file_hash: scene.hash.clone(),
+        method: job.method.to_string(),
+        run: job.run,
+        seed: job.seed,
+        solved,
+        outcome: outcome.to_string(),
+        time,
+        subgoal_time: counts.subgoal_time.as_secs_f64(),
+        timeout,
+        iterations: counts.iterations,
+        subproblems: counts.subproblems,
+        configurations: search.nodes().len(),
+        path_length,
+        pick_places,
+        obstacles: scene.obstacles,
+        occluded: scene.occluded,
+        version: machine.version.clone(),
+        host: machine.host.clone(),
+        cpu: machine.cpu.clone(),
+    })
+}

@@ -1,0 +1,140 @@
+//! Aggregates of run records per (scene, method): the numbers a Table I cell shows.
+
+use std::collections::{BTreeMap, HashSet};
+
+use super::record::{RunKey, RunRecord};
+
+/// Runs with distinct keys, in their first-seen order; later duplicates (the same run recorded
+/// twice, e.g. by overlapping shards) are dropped and counted.
+pub fn dedup(records: Vec<RunRecord>) -> (Vec<RunRecord>, usize) {
+    let mut seen: HashSet<RunKey> = HashSet::new();
+    let mut out = Vec::with_capacity(records.len());
+    let mut dropped = 0;
+    for r in records {
+        if seen.insert(r.key()) {
+            out.push(r);
+        } else {
+            dropped += 1;
+        }
+    }
+    (out, dropped)
+}
+
+/// Mean and sample standard deviation (0 for fewer than two values); `None` when empty.
+pub fn mean_std(v: &[f64]) -> Option<(f64, f64)> {
+    if v.is_empty() {
+        return None;
+    }
+    let n = v.len() as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    let var = if v.len() > 1 {
+        v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    Some((mean, var.sqrt()))
+}
+
+/// The median; `None` when empty.
+pub fn median(v: &[f64]) -> Option<f64> {
+    if v.is_empty() {
+        return None;
+    }
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let m = s.len() / 2;
+    Some(if s.len() % 2 == 1 {
+        s[m]
+    } else {
+        (s[m - 1] + s[m]) / 2.0
+    })
+}
+
+/// What the runs of one (scene, method) came to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellStats {
+    pub scene: String,
+    pub method: String,
+    pub runs: usize,
+    pub solved: usize,
+    /// Times of the solved runs, seconds, in run order.
+    pub solved_times: Vec<f64>,
+    /// Times of the solved runs less the time spent computing subgoals, seconds.
+    pub without_subgoals: Vec<f64>,
+    pub obstacles: usize,
+    pub occluded: bool,
+}
+
+impl CellStats {
+    /// Percentage of runs solved.
+    pub fn rate(&self) -> f64 {
+        if self.runs == 0 {
+            0.0
+        } else {
+            100.0 * self.solved as f64 / self.runs as f64
+        }
+    }
+
+    /// Mean and standard deviation of the solved runs' times.
+    pub fn time(&self) -> Option<(f64, f64)> {
+        mean_std(&self.solved_times)
+    }
+}
+
+/// Per (scene, method) aggregates, sorted by scene then method name.
+pub fn cells(records: &[RunRecord]) -> BTreeMap<(String, String), CellStats> {
+    let mut by: BTreeMap<(String, String), Vec<&RunRecord>> = BTreeMap::new();
+    for r in records {
+        by.entry((r.scene.clone(), r.method.clone()))
+            .or_default()
+            .push(r);
+    }
+    by.into_iter()
+        .map(|(k, mut rs)| {
+            rs.sort_by_key(|r| r.run);
+            let solved: Vec<&&RunRecord> = rs.iter().filter(|r| r.solved).collect();
+            let stats = CellStats {
+                scene: k.0.clone(),
+                method: k.1.clone(),
+                runs: rs.len(),
+                solved: solved.len(),
+                solved_times: solved.iter().map(|r| r.time).collect(),
+                without_subgoals: solved
+                    .iter()
+                    .map(|r| (r.time - r.subgoal_time).max(0.0))
+                    .collect(),
+                obstacles: rs[0].obstacles,
+                occluded: rs[0].occluded,
+            };
+            (k, stats)
+        })
+        .collect()
+}
+
+/// Solved and total runs of one method, over all runs, the runs on scenes without occlusion and
+/// those on occluded scenes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct SuccessRate {
+    pub all: (usize, usize),
+    pub in_sight: (usize, usize),
+    pub occluded: (usize, usize),
+}
+
+/// [`SuccessRate`] per method.
+pub fn success_rates(records: &[RunRecord]) -> BTreeMap<String, SuccessRate> {
+    let mut out: BTreeMap<String, SuccessRate> = BTreeMap::new();
+    for r in records {
+        let s = out.entry(r.method.clone()).or_default();
+        let add = |p: &mut (usize, usize)| {
+            p.0 += usize::from(r.solved);
+            p.1 += 1;
+        };
+        add(&mut s.all);
+        if r.occluded {
+            add(&mut s.occluded);
+        } else {
+            add(&mut s.in_sight);
+        }
+    }
+    out
+}

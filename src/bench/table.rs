@@ -1,0 +1,279 @@
+//! `table.md`: the report in the layout of the paper's Table I, with the paper's numbers beside
+//! ours, then success rates by occlusion and the time against the number of obstacles.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+
+use super::paper::{PAPER_SUCCESS, PaperCell, PaperTable};
+use super::record::RunRecord;
+use super::summary::{CellStats, cells, mean_std, median, success_rates};
+use crate::search::TABLE1;
+
+/// Scenes above this count get no per-scene table in `table.md` (see `summary.csv`).
+pub const MAX_TABLE_SCENES: usize = 40;
+
+/// Seconds with about three significant digits.
+pub fn secs(t: f64) -> String {
+    if t < 0.01 {
+        format!("{t:.4}")
+    } else if t < 1.0 {
+        format!("{t:.3}")
+    } else if t < 100.0 {
+        format!("{t:.2}")
+    } else {
+        format!("{t:.1}")
+    }
+}
+
+fn ours(c: Option<&CellStats>) -> String {
+    let Some(c) = c else {
+        return "n/a".into();
+    };
+    let Some((m, s)) = c.time() else {
+        return format!("- (0/{})", c.runs);
+    };
+    let mut out = format!("{} ± {}", secs(m), secs(s));
+    if c.method == "btl-fpr"
+        && let Some((w, _)) = mean_std(&c.without_subgoals)
+    {
+        let _ = write!(out, " [{}]", secs(w));
+    }
+    if c.solved < c.runs {
+        let _ = write!(out, " ({:.0} %)", c.rate());
+    }
+    out
+}
+
+fn paper(p: Option<&PaperCell>) -> String {
+    let Some(p) = p else {
+        return String::new();
+    };
+    if !p.solved {
+        return "-".into();
+    }
+    let Some(m) = p.mean else {
+        return String::new();
+    };
+    let mut out = format!("{m} ± {}", p.std.unwrap_or(0.0));
+    if let Some(w) = p.without_subgoals {
+        let _ = write!(out, " [{w}]");
+    }
+    if let Some(r) = p.rate
+        && r < 100.0
+    {
+        let _ = write!(out, " ({r:.0} %)");
+    }
+    out
+}
+
+fn speedup(c: Option<&CellStats>, p: Option<&PaperCell>) -> String {
+    match (
+        c.and_then(CellStats::time),
+        p.filter(|p| p.solved).and_then(|p| p.mean),
+    ) {
+        (Some((m, _)), Some(pm)) if m > 0.0 => {
+            let x = pm / m;
+            if x >= 10.0 {
+                format!("{x:.0}x")
+            } else {
+                format!("{x:.1}x")
+            }
+        }
+        _ => String::new(),
+    }
+}
+
+fn pct(p: (usize, usize)) -> String {
+    if p.1 == 0 {
+        "n/a".into()
+    } else {
+        format!("{:.1} % ({}/{})", 100.0 * p.0 as f64 / p.1 as f64, p.0, p.1)
+    }
+}
+
+/// The methods present, in Table I order.
+pub fn methods(records: &[RunRecord]) -> Vec<String> {
+    let present: BTreeSet<&str> = records.iter().map(|r| r.method.as_str()).collect();
+    let mut out: Vec<String> = TABLE1
+        .iter()
+        .filter(|m| present.contains(*m))
+        .map(|m| m.to_string())
+        .collect();
+    out.extend(
+        present
+            .iter()
+            .filter(|m| !TABLE1.contains(m))
+            .map(|m| m.to_string()),
+    );
+    out
+}
+
+/// The scenes present: those in the paper's table in its order, then the others by name.
+pub fn scenes(records: &[RunRecord], table: Option<&PaperTable>) -> Vec<String> {
+    let present: BTreeSet<&str> = records.iter().map(|r| r.scene.as_str()).collect();
+    let mut out = Vec::new();
+    if let Some(t) = table {
+        out.extend(
+            t.rows
+                .iter()
+                .filter(|r| present.contains(r.stem.as_str()))
+                .map(|r| r.stem.clone()),
+        );
+    }
+    out.extend(
+        present
+            .iter()
+            .filter(|s| !out.iter().any(|o| o == *s))
+            .map(|s| s.to_string())
+            .collect::<Vec<_>>(),
+    );
+    out
+}
+
+/// The whole markdown report.
+pub fn render(records: &[RunRecord], table: Option<&PaperTable>) -> String {
+    let mut md = String::new();
+    let stats = cells(records);
+    let methods = methods(records);
+    let scenes = scenes(records, table);
+    let hosts: BTreeSet<String> = records
+        .iter()
+        .map(|r| format!("{} ({}), subgoal {}", r.host, r.cpu, r.version))
+        .collect();
+    let timeouts: BTreeSet<String> = records.iter().map(|r| secs(r.timeout)).collect();
+    let _ = writeln!(md, "# Benchmark report\n");
+    let _ = writeln!(
+        md,
+        "{} runs on {} scenes with {} methods; time budget {} s per run.\n",
+        records.len(),
+        scenes.len(),
+        methods.len(),
+        timeouts.into_iter().collect::<Vec<_>>().join(", ")
+    );
+    for h in &hosts {
+        let _ = writeln!(md, "- machine: {h}");
+    }
+    let _ = writeln!(
+        md,
+        "\nTimes are wall-clock seconds of one search on one thread: the mean ± standard \
+         deviation over the solved runs, then the solution rate when below 100 %; `-` when \
+         no run solved it; `n/a` when not run (hum-r needs Hum subgoals). For btl-fpr, the \
+         number in brackets leaves out the time spent computing the bottleneck subgoals. The \
+         paper's rows are its Table I (one i7-11700 core); speed-up = paper mean / our mean.\n"
+    );
+    if table.is_none() {
+        let _ = writeln!(
+            md,
+            "The paper's table was not found, so its numbers are not shown (see `--paper`).\n"
+        );
+    }
+    if scenes.len() <= MAX_TABLE_SCENES {
+        let _ = writeln!(md, "## Table I\n");
+        let _ = writeln!(md, "| Scene | | {} |", methods.join(" | "));
+        let _ = writeln!(md, "|---|---|{}", "---|".repeat(methods.len()));
+        for s in &scenes {
+            let row = table.and_then(|t| t.row(s));
+            let title = row.map_or_else(|| s.clone(), |r| format!("{} ({s})", r.name));
+            let cell = |m: &String| stats.get(&(s.clone(), m.clone()));
+            let pc = |m: &String| row.and_then(|r| r.cells.get(m));
+            let ours_row: Vec<String> = methods.iter().map(|m| ours(cell(m))).collect();
+            let _ = writeln!(md, "| **{title}** | ours | {} |", ours_row.join(" | "));
+            if row.is_some() {
+                let p: Vec<String> = methods.iter().map(|m| paper(pc(m))).collect();
+                let x: Vec<String> = methods.iter().map(|m| speedup(cell(m), pc(m))).collect();
+                let _ = writeln!(md, "| | paper | {} |", p.join(" | "));
+                let _ = writeln!(md, "| | speed-up | {} |", x.join(" | "));
+            }
+        }
+        let _ = writeln!(md);
+    } else {
+        let _ = writeln!(
+            md,
+            "{} scenes: the per-scene numbers are in `summary.csv`.\n",
+            scenes.len()
+        );
+    }
+    success_section(&mut md, records);
+    scaling_section(&mut md, records, &methods);
+    md
+}
+
+fn success_section(md: &mut String, records: &[RunRecord]) {
+    let rates = success_rates(records);
+    let occluded_scenes: BTreeSet<&str> = records
+        .iter()
+        .filter(|r| r.occluded)
+        .map(|r| r.scene.as_str())
+        .collect();
+    let all_scenes: BTreeSet<&str> = records.iter().map(|r| r.scene.as_str()).collect();
+    let _ = writeln!(md, "## Success rate by occlusion\n");
+    let _ = writeln!(
+        md,
+        "Runs solved within the budget, over all scenes ({}), those where the goal object is in \
+         sight of the agent ({}) and those where an obstacle occludes it ({}). The paper's \
+         figures are for its 360 generated scenes (238 in sight, 122 occluded).\n",
+        all_scenes.len(),
+        all_scenes.len() - occluded_scenes.len(),
+        occluded_scenes.len()
+    );
+    let _ = writeln!(
+        md,
+        "| Method | all | in sight | occluded | paper: all | in sight | occluded |"
+    );
+    let _ = writeln!(md, "|---|---|---|---|---|---|---|");
+    for (m, r) in &rates {
+        let p = PAPER_SUCCESS.iter().find(|(pm, _)| pm == m);
+        let ps = p.map_or_else(
+            || " | | ".to_string(),
+            |(_, v)| format!("{} % | {} % | {} %", v[0], v[1], v[2]),
+        );
+        let _ = writeln!(
+            md,
+            "| {m} | {} | {} | {} | {ps} |",
+            pct(r.all),
+            pct(r.in_sight),
+            pct(r.occluded)
+        );
+    }
+    let _ = writeln!(md);
+}
+
+fn scaling_section(md: &mut String, records: &[RunRecord], methods: &[String]) {
+    let counts: BTreeSet<usize> = records.iter().map(|r| r.obstacles).collect();
+    if counts.len() < 2 {
+        return;
+    }
+    let _ = writeln!(md, "## Time against the number of obstacles\n");
+    let _ = writeln!(
+        md,
+        "Per number of movable obstacles: solved runs / runs, then the median and the mean \
+         time of the solved runs, seconds (plotted in scaling.svg).\n"
+    );
+    let _ = writeln!(md, "| Obstacles | {} |", methods.join(" | "));
+    let _ = writeln!(md, "|---|{}", "---|".repeat(methods.len()));
+    let mut by: BTreeMap<(usize, &str), Vec<&RunRecord>> = BTreeMap::new();
+    for r in records {
+        by.entry((r.obstacles, r.method.as_str()))
+            .or_default()
+            .push(r);
+    }
+    for k in counts {
+        let row: Vec<String> = methods
+            .iter()
+            .map(|m| match by.get(&(k, m.as_str())) {
+                None => "n/a".into(),
+                Some(rs) => {
+                    let t: Vec<f64> = rs.iter().filter(|r| r.solved).map(|r| r.time).collect();
+                    match (median(&t), mean_std(&t)) {
+                        (Some(med), Some((mean, _))) => {
+                            format!("{}/{}: {} / {}", t.len(), rs.len(), secs(med), secs(mean))
+                        }
+                        _ => format!("0/{}", rs.len()),
+                    }
+                }
+            })
+            .collect();
+        let _ = writeln!(md, "| {k} | {} |", row.join(" | "));
+    }
+    let _ = writeln!(md);
+}
