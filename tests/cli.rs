@@ -127,7 +127,9 @@ fn validate_exit_codes() {
 
 #[test]
 fn every_subcommand_has_help_with_an_example() {
-    for cmd in ["check", "import", "export", "validate"] {
+    for cmd in [
+        "check", "import", "export", "validate", "solve", "gen", "bench",
+    ] {
         let o = subgoal(&[cmd, "--help"]);
         assert_eq!(o.status.code(), Some(0));
         assert!(text(&o).0.contains("Example:"), "{cmd}");

@@ -14,7 +14,9 @@ pub const MAX_TABLE_SCENES: usize = 40;
 
 /// Seconds with about three significant digits.
 pub fn secs(t: f64) -> String {
-    if t < 0.01 {
+    if t == 0.0 {
+        "0".into()
+    } else if t < 0.01 {
         format!("{t:.4}")
     } else if t < 1.0 {
         format!("{t:.3}")
