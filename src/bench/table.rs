@@ -175,7 +175,10 @@ pub fn render(records: &[RunRecord], table: Option<&PaperTable>) -> String {
         let _ = writeln!(md, "|---|---|{}", "---|".repeat(methods.len()));
         for s in &scenes {
             let row = table.and_then(|t| t.row(s));
-            let title = row.map_or_else(|| s.clone(), |r| format!("{} ({s})", r.name));
+            let title = match row {
+                Some(r) if r.name != *s => format!("{} ({s})", r.name),
+                _ => s.clone(),
+            };
             let cell = |m: &String| stats.get(&(s.clone(), m.clone()));
             let pc = |m: &String| row.and_then(|r| r.cells.get(m));
             let ours_row: Vec<String> = methods.iter().map(|m| ours(cell(m))).collect();

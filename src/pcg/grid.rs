@@ -81,7 +81,8 @@ impl Grid {
 /// What the grid-level search found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Verdict {
-    /// Solvable, with the fewest carry steps (one step moves one object by one cell).
+    /// Solvable, with the carry steps of the plan found (one step moves one object by one
+    /// cell); the fewest when the search's weight is 1.
     Solvable { carry_steps: usize },
     /// No grid-level plan exists.
     Unsolvable,
@@ -93,20 +94,18 @@ pub enum Verdict {
 /// cell and the obstacles' cells, sorted (obstacles are interchangeable).
 type Key = Vec<Cell>;
 
-fn key(grid: &Grid, agent: Cell, goal_object: Cell, obstacles: &[Cell]) -> Key {
-    let mut occupied = obstacles.to_vec();
-    occupied.push(goal_object);
-    let region = grid.region(agent, &occupied);
-    let first = region.iter().position(|&r| r).unwrap_or(agent as usize) as Cell;
-    let mut obs = obstacles.to_vec();
+fn key(region: &[bool; SIDE * SIDE], objects: &[Cell]) -> Key {
+    let first = region.iter().position(|&r| r).unwrap_or(0) as Cell;
+    let mut obs = objects[1..].to_vec();
     obs.sort_unstable();
-    let mut k = vec![first, goal_object];
+    let mut k = vec![first, objects[0]];
     k.extend(obs);
     k
 }
 
 /// A* over grid-level configurations, by carry steps, with the goal object's Manhattan
-/// distance to `goal` as the (admissible) heuristic. Explores at most `max_states`
+/// distance to `goal` as the heuristic, multiplied by `weight` (1: admissible, so the plan has
+/// the fewest carry steps; more: greedier, faster to find a plan). Explores at most `max_states`
 /// configurations.
 pub fn solve(
     grid: &Grid,
@@ -114,6 +113,7 @@ pub fn solve(
     goal_object: Cell,
     obstacles: &[Cell],
     goal: Cell,
+    weight: usize,
     max_states: usize,
 ) -> Verdict {
     // A queue entry: f, g, and the configuration with an agent cell inside its region.
@@ -121,19 +121,19 @@ pub fn solve(
     let mut closed: HashSet<Key> = HashSet::new();
     let mut start = vec![agent, goal_object];
     start.extend_from_slice(obstacles);
-    open.push(Reverse((manhattan(goal_object, goal), 0, start)));
+    open.push(Reverse((weight * manhattan(goal_object, goal), 0, start)));
     while let Some(Reverse((_, g, s))) = open.pop() {
         let (a, objects) = (s[0], &s[1..]);
         if objects[0] == goal {
             return Verdict::Solvable { carry_steps: g };
         }
-        if !closed.insert(key(grid, a, objects[0], &objects[1..])) {
+        let region = grid.region(a, objects);
+        if !closed.insert(key(&region, objects)) {
             continue;
         }
         if closed.len() > max_states {
             return Verdict::Undecided;
         }
-        let region = grid.region(a, objects);
         for (j, &o) in objects.iter().enumerate() {
             let others: Vec<Cell> = objects
                 .iter()
@@ -165,11 +165,10 @@ pub fn solve(
                             .enumerate()
                             .map(|(i, &c)| if i == j { o2 } else { c }),
                     );
-                    if closed.contains(&key(grid, a2, next[1], &next[2..])) {
-                        continue;
-                    }
+                    // Duplicates are dropped when popped: one flood fill per expansion rather
+                    // than one per successor.
                     let h = manhattan(next[1], goal);
-                    open.push(Reverse((g + 1 + h, g + 1, next)));
+                    open.push(Reverse((g + 1 + weight * h, g + 1, next)));
                 }
             }
         }
@@ -188,7 +187,7 @@ mod tests {
     #[test]
     fn open_grid_needs_the_manhattan_distance() {
         let g = Grid::empty();
-        let v = solve(&g, c(0, 0), c(2, 2), &[c(9, 9)], c(5, 2), 100_000);
+        let v = solve(&g, c(0, 0), c(2, 2), &[c(9, 9)], c(5, 2), 1, 100_000);
         assert_eq!(v, Verdict::Solvable { carry_steps: 3 });
     }
 
@@ -199,11 +198,11 @@ mod tests {
         let mut g = Grid::empty();
         g.blocked[c(1, 0) as usize] = true;
         g.blocked[c(1, 1) as usize] = true;
-        let v = solve(&g, c(5, 5), c(0, 0), &[c(9, 9)], c(0, 5), 100_000);
+        let v = solve(&g, c(5, 5), c(0, 0), &[c(9, 9)], c(0, 5), 1, 100_000);
         assert_eq!(v, Verdict::Solvable { carry_steps: 5 });
         // Walled in completely: unsolvable.
         g.blocked[c(0, 1) as usize] = true;
-        let v = solve(&g, c(5, 5), c(0, 0), &[c(9, 9)], c(0, 5), 100_000);
+        let v = solve(&g, c(5, 5), c(0, 0), &[c(9, 9)], c(0, 5), 1, 100_000);
         assert_eq!(v, Verdict::Unsolvable);
     }
 
@@ -220,11 +219,11 @@ mod tests {
                 }
             }
         }
-        let with_bay = solve(&g, c(0, 0), c(7, 0), &[c(4, 0)], c(9, 0), 1_000_000);
+        let with_bay = solve(&g, c(0, 0), c(7, 0), &[c(4, 0)], c(9, 0), 1, 1_000_000);
         assert!(matches!(with_bay, Verdict::Solvable { .. }), "{with_bay:?}");
         // A one-cell bay is not enough: the agent cannot step up beside the obstacle.
         g.blocked[c(3, 1) as usize] = true;
-        let one_cell = solve(&g, c(0, 0), c(7, 0), &[c(4, 0)], c(9, 0), 1_000_000);
+        let one_cell = solve(&g, c(0, 0), c(7, 0), &[c(4, 0)], c(9, 0), 1, 1_000_000);
         assert_eq!(one_cell, Verdict::Unsolvable);
     }
 }

@@ -32,7 +32,7 @@ pub const GOAL_SIZE: f64 = 0.35;
 /// Colour of obstacle objects.
 pub const OBSTACLE_COLOR: [f64; 3] = [1.0, 0.0, 1.0];
 /// Grid-level configurations the solvability check may explore before it gives up on a scene.
-pub const GRID_BUDGET: usize = 200_000;
+pub const GRID_BUDGET: usize = 30_000;
 /// Layouts drawn for one scene before [`generate`] reports failure.
 pub const MAX_ATTEMPTS: usize = 2_000;
 
@@ -244,7 +244,19 @@ pub fn generate(seed: u64, index: u64, name: &str, cfg: &GenConfig) -> Result<Ge
                 .filter(|&c| c != first)
                 .take(cfg.obstacles - 1),
         );
-        let carry_steps = match grid::solve(&g, agent, goal_object, &obstacles, goal, GRID_BUDGET) {
+        // With one obstacle the state space is small and the search exact; with more, a
+        // greedier search finds plans within the budget.
+        let weight = if cfg.obstacles == 1 { 1 } else { 3 };
+        let verdict = grid::solve(
+            &g,
+            agent,
+            goal_object,
+            &obstacles,
+            goal,
+            weight,
+            GRID_BUDGET,
+        );
+        let carry_steps = match verdict {
             Verdict::Solvable { carry_steps } if carry_steps >= cfg.min_carry_steps => carry_steps,
             _ => continue,
         };
