@@ -2,7 +2,9 @@
 //!
 //! A disk agent brings a goal box onto a goal region through walls, narrow passages and movable
 //! obstacles. This crate holds the core: the puzzle model and its files ([`puzzle`]), the
-//! collision geometry ([`geometry`]) and plans with their independent validator ([`plan`]).
+//! collision geometry ([`geometry`]) and plans with their independent validator ([`plan`]);
+//! the planner ([`search`] over [`subproblem`]s, with the [`lgp`] baseline); the benchmark
+//! ([`bench`]) and the generator of maze-style scenes ([`pcg`]).
 //! Units are meters and radians throughout.
 
 //! # Example

@@ -192,3 +192,42 @@ pub fn parse_shard(s: &str) -> Result<(u64, u64), BenchError> {
 pub fn config_of(method: &str) -> Result<SearchConfig, BenchError> {
     SearchConfig::preset(method).ok_or_else(|| BenchError::Method(method.to_string()))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_parse_and_partition_the_jobs() {
+        assert_eq!(parse_shard("2/4").unwrap(), (2, 4));
+        for bad in ["0/4", "5/4", "1/0", "x", "1/", "/2", "-1/2"] {
+            assert!(parse_shard(bad).is_err(), "{bad}");
+        }
+        let jobs: Vec<Job> = (0..200)
+            .map(|k| Job {
+                scene: 0,
+                method: "rnd-fpr",
+                run: k,
+                seed: run_seed(3, "s", "rnd-fpr", k),
+            })
+            .collect();
+        let mut total = 0;
+        for i in 1..=3 {
+            let part = shard(jobs.clone(), i, 3);
+            assert!(!part.is_empty());
+            total += part.len();
+        }
+        assert_eq!(total, jobs.len());
+    }
+
+    #[test]
+    fn methods_are_table1_names() {
+        assert_eq!(parse_methods("all").unwrap().len(), 7);
+        assert_eq!(
+            parse_methods("mbts, rnd-fpr,mbts").unwrap(),
+            vec!["mbts", "rnd-fpr"]
+        );
+        assert!(parse_methods("rnd").is_err());
+        assert!(parse_methods("").is_err());
+    }
+}
