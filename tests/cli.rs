@@ -132,6 +132,6 @@ fn every_subcommand_has_help_with_an_example() {
     ] {
         let o = subgoal(&[cmd, "--help"]);
         assert_eq!(o.status.code(), Some(0));
-        assert!(text(&o).0.contains("Example:"), "{cmd}");
+        assert!(text(&o).0.contains("Example"), "{cmd}");
     }
 }

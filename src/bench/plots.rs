@@ -256,6 +256,7 @@ fn draw_scaling<DB: DrawingBackend>(
         .y_labels(12)
         .y_label_formatter(&|v| format!("{v}"))
         .x_labels(max_obstacles)
+        .x_label_formatter(&|v| format!("{v:.0}"))
         .label_style(("sans-serif", 14))
         .draw()?;
     for (i, (m, points, medians)) in data.iter().enumerate() {

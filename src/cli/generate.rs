@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::Context;
-use subgoal::pcg::{GenConfig, generate};
+use subgoal::pcg::{GenConfig, Placement, generate};
 
 /// Generate maze-style puzzles like the paper's PCG scenes, as TOML files.
 ///
@@ -27,6 +27,10 @@ pub struct Args {
     /// Obstacle objects besides the goal object, 1 to 8.
     #[arg(long, default_value_t = 1)]
     obstacles: usize,
+    /// Where obstacles go: random (anywhere free; a third of the scenes occluded), or route
+    /// (on the shortest route the puzzle would take without them, so each is in the way).
+    #[arg(long, default_value = "random", value_parser = ["random", "route"])]
+    placement: String,
     /// Index of the first scene.
     #[arg(long, default_value_t = 0)]
     first: u64,
@@ -35,6 +39,11 @@ pub struct Args {
 pub fn run(args: Args) -> anyhow::Result<u8> {
     let cfg = GenConfig {
         obstacles: args.obstacles,
+        placement: if args.placement == "route" {
+            Placement::Route
+        } else {
+            Placement::Random
+        },
         ..GenConfig::default()
     };
     std::fs::create_dir_all(&args.out)
@@ -42,7 +51,8 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let mut index = String::from("name,file,seed,index,obstacles,blocks,occluded,carry_steps\n");
     let mut occluded = 0;
     for i in args.first..args.first + args.count {
-        let name = format!("pcg-{}-k{}-{i:03}", args.seed, args.obstacles);
+        let tag = if args.placement == "route" { "r" } else { "k" };
+        let name = format!("pcg-{}-{tag}{}-{i:03}", args.seed, args.obstacles);
         let g = generate(args.seed, i, &name, &cfg)?;
         let file = format!("{name}.toml");
         subgoal::puzzle::save_toml(&g.puzzle, &args.out.join(&file))?;

@@ -78,6 +78,40 @@ impl Grid {
     }
 }
 
+impl Grid {
+    /// A shortest 4-adjacent path from `from` to `to` through free cells not in `occupied`
+    /// (`to` itself may be occupied), both ends included; empty when there is none.
+    pub fn path(&self, from: Cell, to: Cell, occupied: &[Cell]) -> Vec<Cell> {
+        let mut prev = [u8::MAX; SIDE * SIDE];
+        let mut seen = [false; SIDE * SIDE];
+        let mut queue = std::collections::VecDeque::from([from]);
+        seen[from as usize] = true;
+        while let Some(c) = queue.pop_front() {
+            if c == to {
+                let mut out = vec![c];
+                let mut at = c;
+                while at != from {
+                    at = prev[at as usize];
+                    out.push(at);
+                }
+                out.reverse();
+                return out;
+            }
+            for d in DIRS {
+                if let Some(n) = step(c, d)
+                    && !seen[n as usize]
+                    && (n == to || (!self.blocked[n as usize] && !occupied.contains(&n)))
+                {
+                    seen[n as usize] = true;
+                    prev[n as usize] = c;
+                    queue.push_back(n);
+                }
+            }
+        }
+        Vec::new()
+    }
+}
+
 /// What the grid-level search found.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Verdict {
@@ -182,6 +216,23 @@ mod tests {
 
     fn c(x: i32, y: i32) -> Cell {
         cell(x, y).unwrap()
+    }
+
+    #[test]
+    fn shortest_paths_go_around_blocks() {
+        let mut g = Grid::empty();
+        for y in 0..9 {
+            g.blocked[c(1, y) as usize] = true;
+        }
+        let p = g.path(c(0, 0), c(2, 0), &[]);
+        assert_eq!(
+            p.len(),
+            2 * 9 + 3,
+            "up the first column, over and down: {p:?}"
+        );
+        assert_eq!((p[0], p[p.len() - 1]), (c(0, 0), c(2, 0)));
+        g.blocked[c(1, 9) as usize] = true;
+        assert!(g.path(c(0, 0), c(2, 0), &[]).is_empty());
     }
 
     #[test]

@@ -48,6 +48,20 @@ pub struct GenConfig {
     pub occluded_share: f64,
     /// Fewest grid-level carry steps a kept scene needs.
     pub min_carry_steps: usize,
+    /// Where the obstacles go.
+    pub placement: Placement,
+}
+
+/// Where a generator puts the obstacle objects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Placement {
+    /// Anywhere free in the agent's part of the maze (the first one occluding the goal object
+    /// in [`GenConfig::occluded_share`] of the scenes).
+    Random,
+    /// On the route the puzzle would take without obstacles: the agent's shortest walk to the
+    /// goal object and the goal object's shortest way to the goal region, so that each
+    /// obstacle is in the way.
+    Route,
 }
 
 impl Default for GenConfig {
@@ -57,6 +71,7 @@ impl Default for GenConfig {
             blocks: (12, 32),
             occluded_share: 1.0 / 3.0,
             min_carry_steps: 2,
+            placement: Placement::Random,
         }
     }
 }
@@ -228,22 +243,45 @@ pub fn generate(seed: u64, index: u64, name: &str, cfg: &GenConfig) -> Result<Ge
         let goal = cells[1];
         let want_occluded = rng.random_bool(cfg.occluded_share.clamp(0.0, 1.0));
         let rest = &cells[2..];
-        // The first obstacle: one whose label is the wanted one, when there is such a cell.
-        let first = rest
-            .iter()
-            .copied()
-            .find(|&c| {
-                let p = build(name, &g, agent, goal_object, &[c], goal);
-                goal_occluded(&p) == want_occluded
-            })
-            .unwrap_or(rest[0]);
-        let mut obstacles = vec![first];
-        obstacles.extend(
-            rest.iter()
-                .copied()
-                .filter(|&c| c != first)
-                .take(cfg.obstacles - 1),
-        );
+        let obstacles = match cfg.placement {
+            Placement::Random => {
+                // The first obstacle: one whose label is the wanted one, where there is such
+                // a cell.
+                let first = rest
+                    .iter()
+                    .copied()
+                    .find(|&c| {
+                        let p = build(name, &g, agent, goal_object, &[c], goal);
+                        goal_occluded(&p) == want_occluded
+                    })
+                    .unwrap_or(rest[0]);
+                let mut obstacles = vec![first];
+                obstacles.extend(
+                    rest.iter()
+                        .copied()
+                        .filter(|&c| c != first)
+                        .take(cfg.obstacles - 1),
+                );
+                obstacles
+            }
+            Placement::Route => {
+                let walk = g.path(agent, goal_object, &[]);
+                let carry = g.path(goal_object, goal, &[]);
+                let mut route: Vec<Cell> = walk
+                    .into_iter()
+                    .chain(carry)
+                    .filter(|&c| c != agent && c != goal_object && c != goal)
+                    .collect();
+                route.sort_unstable();
+                route.dedup();
+                if route.len() < cfg.obstacles {
+                    continue;
+                }
+                route.shuffle(&mut rng);
+                route.truncate(cfg.obstacles);
+                route
+            }
+        };
         // With one obstacle the state space is small and the search exact; with more, a
         // greedier search finds plans within the budget.
         let weight = if cfg.obstacles == 1 { 1 } else { 3 };
@@ -319,6 +357,15 @@ mod tests {
         };
         let g = generate(2, 0, "s", &cfg).unwrap();
         assert_eq!(g.puzzle.objects.len(), 6);
+        let route = GenConfig {
+            placement: Placement::Route,
+            ..cfg
+        };
+        for i in 0..5 {
+            let r = generate(2, i, "s", &route).unwrap();
+            r.puzzle.validate().unwrap();
+            assert_eq!(r.puzzle.objects.len(), 6);
+        }
         assert!(matches!(
             generate(
                 2,
