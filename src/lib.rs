@@ -30,6 +30,8 @@ pub mod motion;
 pub mod pcg;
 pub mod plan;
 pub mod puzzle;
+#[cfg(feature = "rerun")]
+pub mod record;
 pub mod search;
 pub mod state;
 pub mod subgoals;

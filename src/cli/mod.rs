@@ -5,6 +5,8 @@ mod bench;
 mod check;
 mod convert;
 mod generate;
+mod record;
+mod replay;
 mod solve;
 mod validate;
 
@@ -31,6 +33,7 @@ enum Command {
     Solve(solve::Args),
     Gen(generate::Args),
     Bench(bench::Args),
+    Replay(replay::Args),
 }
 
 /// Parses the command line and runs the chosen subcommand.
@@ -51,6 +54,7 @@ pub fn run() -> ExitCode {
         Command::Solve(a) => solve::run(a),
         Command::Gen(a) => generate::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Replay(a) => replay::run(a),
     };
     match result {
         Ok(code) => ExitCode::from(code),

@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 use subgoal::motion::Planner;
 use subgoal::plan::{Plan, Segment, validate};
 use subgoal::puzzle;
-use subgoal::search::{ForwardSearch, Method, SearchConfig, SearchEvent, Status};
+use subgoal::search::{ForwardSearch, Method, SearchConfig, Status};
 
 /// Solve a puzzle (.toml or .g) and print the plan as actions.
 ///
@@ -49,6 +49,10 @@ pub struct Args {
     /// Write the plan as JSON (docs/plan-format.md).
     #[arg(long)]
     plan_out: Option<PathBuf>,
+    /// Record the search and its plan to a Rerun file (docs/recording.md), also when the
+    /// search fails.
+    #[arg(long, value_name = "OUT.rrd")]
+    rerun: Option<PathBuf>,
 }
 
 /// The search configuration the flags describe.
@@ -126,20 +130,26 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     );
     let name = cfg.name();
     let t0 = Instant::now();
+    let (method, btl_cell) = (cfg.method, cfg.btl_cell);
     let mut search = ForwardSearch::new(p.clone(), cfg, args.seed);
     let names: Vec<String> = p.objects.iter().map(|o| o.name.clone()).collect();
-    let verbose = args.verbose;
-    let status = search
-        .run(Some(t0 + Duration::from_secs_f64(args.timeout)), |e| {
-            if verbose {
+    let mut recorder = super::record::start(args.rerun.as_deref(), &p, Some(method), btl_cell)?;
+    let deadline = t0 + Duration::from_secs_f64(args.timeout);
+    search.set_deadline(Some(deadline));
+    while *search.status() == Status::Running && Instant::now() < deadline {
+        for e in search.step() {
+            if args.verbose {
                 eprintln!(
                     "[{:8.3} s] {}",
                     t0.elapsed().as_secs_f64(),
-                    describe_event(e, &names)
+                    e.describe(&names)
                 );
             }
-        })
-        .clone();
+            super::record::event(&mut recorder, &e, search.nodes())?;
+        }
+    }
+    let status = search.status().clone();
+    super::record::finish(&mut recorder, search.nodes(), &status)?;
     let secs = t0.elapsed().as_secs_f64();
     let c = search.counts();
     let counts = format!(
@@ -186,68 +196,5 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             println!("{counts}");
             Ok(1)
         }
-    }
-}
-
-/// One line about a search event.
-pub fn describe_event(e: &SearchEvent, names: &[String]) -> String {
-    let name = |o: &usize| names.get(*o).map_or("?", |s| s.as_str());
-    let xy = |v: &subgoal::geometry::Vec2| format!("({:.2}, {:.2})", v.x, v.y);
-    match e {
-        SearchEvent::NodeSelected {
-            node,
-            score,
-            visits,
-        } => format!("select x{node} (score {score}, visit {visits})"),
-        SearchEvent::SolveTried {
-            node,
-            result: Ok(()),
-        } => format!("x{node}: the original problem is solved"),
-        SearchEvent::SolveTried {
-            node,
-            result: Err(r),
-        } => format!("x{node}: the original problem failed: {r}"),
-        SearchEvent::Unreachable { node, object } => {
-            format!("x{node}: {} is not reachable", name(object))
-        }
-        SearchEvent::SubgoalsProposed {
-            node,
-            object,
-            raw,
-            kept,
-        } => {
-            let k: Vec<String> = kept.iter().map(xy).collect();
-            format!(
-                "x{node}: {} subgoals for {} ({} raw): {}",
-                kept.len(),
-                name(object),
-                raw.len(),
-                k.join(" ")
-            )
-        }
-        SearchEvent::SubproblemSolved {
-            from,
-            to,
-            object,
-            z,
-            ..
-        } => format!("x{from}: {} to {} solved -> x{to}", name(object), xy(z)),
-        SearchEvent::SubproblemFailed {
-            from,
-            object,
-            z,
-            reason,
-        } => format!("x{from}: {} to {} failed: {reason}", name(object), xy(z)),
-        SearchEvent::Rejected { from, object, z } => {
-            format!("x{from}: {} to {} rejected as similar", name(object), xy(z))
-        }
-        SearchEvent::Solved { node, plan } => format!(
-            "x{node}: solved, {} segments, validated",
-            plan.segments.len()
-        ),
-        SearchEvent::InvalidPlan { node, reason } => {
-            format!("x{node}: BUG: the plan found is invalid: {reason}")
-        }
-        SearchEvent::Exhausted => "every configuration was tried twice".to_string(),
     }
 }

@@ -54,3 +54,69 @@ pub enum SearchEvent {
     /// Every configuration was tried twice: no plan.
     Exhausted,
 }
+
+impl SearchEvent {
+    /// One line about the event for people; `names` are the puzzle's object names.
+    pub fn describe(&self, names: &[String]) -> String {
+        let e = self;
+        let name = |o: &usize| names.get(*o).map_or("?", |s| s.as_str());
+        let xy = |v: &crate::geometry::Vec2| format!("({:.2}, {:.2})", v.x, v.y);
+        match e {
+            SearchEvent::NodeSelected {
+                node,
+                score,
+                visits,
+            } => format!("select x{node} (score {score}, visit {visits})"),
+            SearchEvent::SolveTried {
+                node,
+                result: Ok(()),
+            } => format!("x{node}: the original problem is solved"),
+            SearchEvent::SolveTried {
+                node,
+                result: Err(r),
+            } => format!("x{node}: the original problem failed: {r}"),
+            SearchEvent::Unreachable { node, object } => {
+                format!("x{node}: {} is not reachable", name(object))
+            }
+            SearchEvent::SubgoalsProposed {
+                node,
+                object,
+                raw,
+                kept,
+            } => {
+                let k: Vec<String> = kept.iter().map(xy).collect();
+                format!(
+                    "x{node}: {} subgoals for {} ({} raw): {}",
+                    kept.len(),
+                    name(object),
+                    raw.len(),
+                    k.join(" ")
+                )
+            }
+            SearchEvent::SubproblemSolved {
+                from,
+                to,
+                object,
+                z,
+                ..
+            } => format!("x{from}: {} to {} solved -> x{to}", name(object), xy(z)),
+            SearchEvent::SubproblemFailed {
+                from,
+                object,
+                z,
+                reason,
+            } => format!("x{from}: {} to {} failed: {reason}", name(object), xy(z)),
+            SearchEvent::Rejected { from, object, z } => {
+                format!("x{from}: {} to {} rejected as similar", name(object), xy(z))
+            }
+            SearchEvent::Solved { node, plan } => format!(
+                "x{node}: solved, {} segments, validated",
+                plan.segments.len()
+            ),
+            SearchEvent::InvalidPlan { node, reason } => {
+                format!("x{node}: BUG: the plan found is invalid: {reason}")
+            }
+            SearchEvent::Exhausted => "every configuration was tried twice".to_string(),
+        }
+    }
+}

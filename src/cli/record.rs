@@ -1,0 +1,73 @@
+//! The binary's side of `--rerun`: a recorder when one was asked for, and a clear error when
+//! this build has no Rerun support (built without the `rerun` feature).
+
+use std::path::Path;
+
+use subgoal::puzzle::Puzzle;
+use subgoal::search::{Method, Node, SearchEvent, Status};
+
+#[cfg(feature = "rerun")]
+pub type Rec = Option<(subgoal::record::Recorder, std::path::PathBuf)>;
+#[cfg(not(feature = "rerun"))]
+pub type Rec = ();
+
+/// A recorder writing to `path`, if given.
+#[cfg(feature = "rerun")]
+pub fn start(
+    path: Option<&Path>,
+    puzzle: &Puzzle,
+    method: Option<Method>,
+    btl_cell: f64,
+) -> anyhow::Result<Rec> {
+    Ok(match path {
+        Some(p) => Some((
+            subgoal::record::Recorder::create(p, puzzle, method, btl_cell)?,
+            p.to_path_buf(),
+        )),
+        None => None,
+    })
+}
+
+#[cfg(not(feature = "rerun"))]
+pub fn start(
+    path: Option<&Path>,
+    _puzzle: &Puzzle,
+    _method: Option<Method>,
+    _btl_cell: f64,
+) -> anyhow::Result<Rec> {
+    if path.is_some() {
+        anyhow::bail!(
+            "this build of subgoal has no Rerun support: build it with the `rerun` feature"
+        );
+    }
+    Ok(())
+}
+
+/// Records one search event.
+#[cfg(feature = "rerun")]
+pub fn event(rec: &mut Rec, e: &SearchEvent, nodes: &[Node]) -> anyhow::Result<()> {
+    if let Some((r, _)) = rec {
+        r.on_event(e, nodes)?;
+    }
+    Ok(())
+}
+
+#[cfg(not(feature = "rerun"))]
+pub fn event(_rec: &mut Rec, _e: &SearchEvent, _nodes: &[Node]) -> anyhow::Result<()> {
+    Ok(())
+}
+
+/// Ends the recording (whatever the search's outcome) and says where it is.
+#[cfg(feature = "rerun")]
+pub fn finish(rec: &mut Rec, nodes: &[Node], status: &Status) -> anyhow::Result<()> {
+    if let Some((r, p)) = rec {
+        r.finish(nodes, status)?;
+        eprintln!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
+#[cfg(not(feature = "rerun"))]
+pub fn finish(_rec: &mut Rec, _nodes: &[Node], _status: &Status) -> anyhow::Result<()> {
+    Ok(())
+}

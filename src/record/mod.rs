@@ -1,0 +1,578 @@
+//! Rerun recordings of a search and its plan (`--rerun out.rrd`, `subgoal replay`).
+//!
+//! The recorder is one more consumer of [`SearchEvent`]s; the search knows nothing of it. What
+//! a recording holds, by entity path:
+//!
+//! - `scene/walls`, `scene/objects`, `scene/goal`, `scene/hum` (static): the puzzle at its start.
+//! - `search/tree`: the list of configurations as graph nodes (`x0`, `x1`, ...) with directed
+//!   edges for solved subproblems, laid out as a tidy tree; labels give s(x), the visit count
+//!   and the number of failed subproblems; colours the status.
+//! - On the sequence timeline `iteration`: `search/selected/*` (the expanded configuration),
+//!   `search/candidates/raw` and `search/candidates/kept` (the subgoals), `search/btl_density`
+//!   (Btl only), `search/subproblems/solved` (trajectories) and `search/subproblems/failed`
+//!   (where they failed, with the reason), and one `log` line per event.
+//! - On the timeline `plan_time` (seconds, agent at 1 m/s): `plan/agent`, `plan/objects`
+//!   (centers, labelled) and `plan/outlines`, the carried object highlighted, and `plan/trace`.
+//!
+//! Rerun's 2D views have y pointing down, so every position is logged with y negated: the
+//! picture is upright, and a hovered point shows (x, -y).
+
+mod layout;
+mod shapes;
+pub mod timeline;
+
+use std::path::Path;
+
+use rerun::blueprint::components::PanelState;
+use rerun::blueprint::{
+    Blueprint, BlueprintActivation, GraphView, Horizontal, Spatial2DView, TextLogView, TimePanel,
+    Vertical,
+};
+use rerun::{Color, RecordingStream};
+
+use crate::geometry::World;
+use crate::plan::Plan;
+use crate::puzzle::Puzzle;
+use crate::search::{Method, Node, SearchEvent, Status};
+use crate::state::State;
+use crate::subgoals;
+pub use layout::tidy;
+use shapes::{disk, rounded_box, rounded_box_at, to_screen};
+
+/// Errors of writing a recording.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    #[error("{path}: cannot write the recording: {message}")]
+    Write { path: String, message: String },
+}
+
+/// Trees up to this size are logged at every iteration; larger ones about 200 times in all
+/// (and always at the end), which keeps a long search's recording small.
+pub const TREE_EVERY_ITERATION: usize = 400;
+
+const GOAL_RED: [u8; 3] = [220, 60, 60];
+const CARRIED: [u8; 3] = [255, 200, 0];
+
+fn rgb(c: [f64; 3]) -> Color {
+    let q = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+    Color::from_rgb(q(c[0]), q(c[1]), q(c[2]))
+}
+
+fn c3(c: [u8; 3]) -> Color {
+    Color::from_rgb(c[0], c[1], c[2])
+}
+
+/// Writes one recording.
+pub struct Recorder {
+    rec: RecordingStream,
+    path: String,
+    puzzle: Puzzle,
+    names: Vec<String>,
+    world: World,
+    method: Option<Method>,
+    btl_cell: f64,
+    iteration: i64,
+    last_tree_iteration: i64,
+    failed: Vec<usize>,
+    solved_strips: Vec<Vec<[f32; 2]>>,
+    approach_strips: Vec<Vec<[f32; 2]>>,
+    failed_points: Vec<[f32; 2]>,
+    failed_labels: Vec<String>,
+    solution: Option<usize>,
+    finished: bool,
+}
+
+impl Recorder {
+    /// Starts a recording into `path` with the default layout and the static scene. `method`
+    /// is the search's (`None` for a replayed plan); `btl_cell` its Btl grid cell, meters.
+    pub fn create(
+        path: &Path,
+        puzzle: &Puzzle,
+        method: Option<Method>,
+        btl_cell: f64,
+    ) -> Result<Recorder, RecordError> {
+        let err = |m: String| RecordError::Write {
+            path: path.display().to_string(),
+            message: m,
+        };
+        let rec = rerun::RecordingStreamBuilder::new("subgoal")
+            .recording_name(puzzle.name.clone())
+            .save(path)
+            .map_err(|e| err(e.to_string()))?;
+        let r = Recorder {
+            rec,
+            path: path.display().to_string(),
+            names: puzzle.objects.iter().map(|o| o.name.clone()).collect(),
+            world: World::new(puzzle),
+            puzzle: puzzle.clone(),
+            method,
+            btl_cell,
+            iteration: 0,
+            last_tree_iteration: -1,
+            failed: Vec::new(),
+            solved_strips: Vec::new(),
+            approach_strips: Vec::new(),
+            failed_points: Vec::new(),
+            failed_labels: Vec::new(),
+            solution: None,
+            finished: false,
+        };
+        r.blueprint()?;
+        r.scene()?;
+        Ok(r)
+    }
+
+    fn fail(&self, e: impl std::fmt::Display) -> RecordError {
+        RecordError::Write {
+            path: self.path.clone(),
+            message: e.to_string(),
+        }
+    }
+
+    fn blueprint(&self) -> Result<(), RecordError> {
+        let scene = Spatial2DView::new("scene").with_origin("/").with_contents([
+            "/scene/**",
+            "/search/selected/**",
+            "/search/candidates/**",
+            "/search/btl_density",
+            "/search/subproblems/**",
+            "/plan/**",
+        ]);
+        let right = Vertical::new([
+            GraphView::new("search tree")
+                .with_origin("/search/tree")
+                .into(),
+            TextLogView::new("log").with_origin("/log").into(),
+        ])
+        .with_row_shares([0.6, 0.4]);
+        Blueprint::new(
+            Horizontal::new([scene.into(), right.into()]).with_column_shares([0.55, 0.45]),
+        )
+        .with_time_panel(
+            TimePanel::new()
+                .with_state(PanelState::Expanded)
+                .with_timeline("iteration"),
+        )
+        .with_auto_views(false)
+        .send(
+            &self.rec,
+            BlueprintActivation {
+                make_active: true,
+                make_default: true,
+            },
+        )
+        .map_err(|e| self.fail(e))
+    }
+
+    fn scene(&self) -> Result<(), RecordError> {
+        let p = &self.puzzle;
+        let walls: Vec<Vec<[f32; 2]>> = p.walls.iter().map(|w| rounded_box(&w.shape, 4)).collect();
+        let wall_colors: Vec<Color> = p.walls.iter().map(|w| rgb(w.color)).collect();
+        let log = |path: &str, a: &dyn rerun::AsComponents| {
+            self.rec.log_static(path, a).map_err(|e| self.fail(e))
+        };
+        log(
+            "scene/walls",
+            &rerun::LineStrips2D::new(walls)
+                .with_colors(wall_colors)
+                .with_radii([0.015f32]),
+        )?;
+        let objects: Vec<Vec<[f32; 2]>> =
+            p.objects.iter().map(|o| rounded_box(&o.shape, 4)).collect();
+        log(
+            "scene/objects",
+            &rerun::LineStrips2D::new(objects)
+                .with_colors(p.objects.iter().map(|o| rgb(o.color)))
+                .with_radii([0.006f32])
+                .with_labels(self.names.clone()),
+        )?;
+        let g = &p.goal;
+        let goal_box = crate::puzzle::RoundedBox {
+            center: g.center,
+            size: g.size,
+            radius: 0.0,
+            angle: g.angle,
+        };
+        log(
+            "scene/goal",
+            &rerun::LineStrips2D::new([rounded_box(&goal_box, 1)])
+                .with_colors([c3(GOAL_RED)])
+                .with_radii([0.01f32])
+                .with_labels(["goal"]),
+        )?;
+        log(
+            "scene/agent_start",
+            &rerun::LineStrips2D::new([disk(p.agent.start, p.agent.radius, 32)])
+                .with_colors([c3([240, 180, 80])])
+                .with_radii([0.006f32]),
+        )?;
+        if !p.hum_subgoals.is_empty() {
+            let pts: Vec<[f32; 2]> = p
+                .hum_subgoals
+                .iter()
+                .map(|h| to_screen(h.position[0], h.position[1]))
+                .collect();
+            let labels: Vec<String> = p
+                .hum_subgoals
+                .iter()
+                .enumerate()
+                .map(|(i, h)| match &h.object {
+                    Some(o) => format!("hum {} ({o})", i + 1),
+                    None => format!("hum {}", i + 1),
+                })
+                .collect();
+            log(
+                "scene/hum",
+                &rerun::Points2D::new(pts)
+                    .with_radii([0.04f32])
+                    .with_colors([c3([150, 60, 200])])
+                    .with_labels(labels),
+            )?;
+        }
+        Ok(())
+    }
+
+    fn log(&self, path: &str, a: &dyn rerun::AsComponents) -> Result<(), RecordError> {
+        self.rec.log(path, a).map_err(|e| self.fail(e))
+    }
+
+    fn text(&self, line: String) -> Result<(), RecordError> {
+        self.log("log", &rerun::TextLog::new(line))
+    }
+
+    fn state(&self, prefix: &str, s: &State) -> Result<(), RecordError> {
+        let a = [s.agent.x, s.agent.y];
+        self.log(
+            &format!("{prefix}/agent"),
+            &rerun::LineStrips2D::new([disk(a, self.puzzle.agent.radius, 32)])
+                .with_colors([c3([240, 150, 40])])
+                .with_radii([0.01f32]),
+        )?;
+        let outlines: Vec<Vec<[f32; 2]>> = self
+            .puzzle
+            .objects
+            .iter()
+            .zip(&s.objects)
+            .map(|(o, p)| rounded_box_at(&o.shape, [p.x, p.y], 4))
+            .collect();
+        self.log(
+            &format!("{prefix}/objects"),
+            &rerun::LineStrips2D::new(outlines)
+                .with_colors(self.puzzle.objects.iter().map(|o| rgb(o.color)))
+                .with_radii([0.012f32]),
+        )
+    }
+
+    /// Logs what the iteration that just ended did, and the tree when it is due.
+    fn flush_iteration(&mut self, nodes: &[Node], force_tree: bool) -> Result<(), RecordError> {
+        if self.iteration > 0 {
+            let solved = rerun::LineStrips2D::new(std::mem::take(&mut self.solved_strips))
+                .with_colors([c3([40, 170, 80])])
+                .with_radii([0.008f32]);
+            self.log("search/subproblems/solved", &solved)?;
+            let approach = rerun::LineStrips2D::new(std::mem::take(&mut self.approach_strips))
+                .with_colors([c3([150, 150, 150])])
+                .with_radii([0.004f32]);
+            self.log("search/subproblems/approach", &approach)?;
+            let failed = rerun::Points2D::new(std::mem::take(&mut self.failed_points))
+                .with_colors([c3([220, 40, 40])])
+                .with_radii([0.025f32])
+                .with_labels(std::mem::take(&mut self.failed_labels));
+            self.log("search/subproblems/failed", &failed)?;
+        }
+        let n = nodes.len();
+        let stride = (n / TREE_EVERY_ITERATION).max(1) as i64;
+        if force_tree || self.iteration - self.last_tree_iteration >= stride {
+            self.tree(nodes)?;
+            self.last_tree_iteration = self.iteration;
+        }
+        Ok(())
+    }
+
+    fn on_solution_path(&self, nodes: &[Node]) -> Vec<bool> {
+        let mut on = vec![false; nodes.len()];
+        let mut at = self.solution;
+        while let Some(i) = at {
+            if i >= on.len() {
+                break;
+            }
+            on[i] = true;
+            at = nodes[i].parent.as_ref().map(|p| p.0);
+        }
+        on
+    }
+
+    fn tree(&self, nodes: &[Node]) -> Result<(), RecordError> {
+        let parent: Vec<Option<usize>> = nodes
+            .iter()
+            .map(|n| n.parent.as_ref().map(|p| p.0))
+            .collect();
+        let pos = tidy(&parent, 1.0, 1.5);
+        let on_path = self.on_solution_path(nodes);
+        let ids: Vec<String> = (0..nodes.len()).map(|i| format!("x{i}")).collect();
+        let labels: Vec<String> = nodes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| {
+                let f = self.failed.get(i).copied().unwrap_or(0);
+                if f > 0 {
+                    format!("x{i} s={} v={} failed {f}", n.score, n.visits)
+                } else {
+                    format!("x{i} s={} v={}", n.score, n.visits)
+                }
+            })
+            .collect();
+        let colors: Vec<Color> = nodes
+            .iter()
+            .enumerate()
+            .map(|(i, n)| {
+                if on_path[i] {
+                    c3([230, 180, 0])
+                } else if n.visits >= 2 {
+                    c3([140, 140, 140])
+                } else if n.visits == 1 {
+                    c3([240, 130, 40])
+                } else {
+                    c3([60, 160, 90])
+                }
+            })
+            .collect();
+        let positions: Vec<[f32; 2]> = pos.iter().map(|p| [p[0] * 40.0, p[1] * 40.0]).collect();
+        self.log(
+            "search/tree",
+            &rerun::GraphNodes::new(ids.clone())
+                .with_positions(positions)
+                .with_labels(labels)
+                .with_colors(colors),
+        )?;
+        let edges: Vec<(String, String)> = parent
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| p.map(|p| (ids[p].clone(), ids[i].clone())))
+            .collect();
+        self.log(
+            "search/tree",
+            &rerun::GraphEdges::new(edges).with_directed_edges(),
+        )
+    }
+
+    /// Records one event; `nodes` is the search's list after the event.
+    pub fn on_event(&mut self, e: &SearchEvent, nodes: &[Node]) -> Result<(), RecordError> {
+        if self.failed.len() < nodes.len() {
+            self.failed.resize(nodes.len(), 0);
+        }
+        if let SearchEvent::NodeSelected { node, .. } = e {
+            self.flush_iteration(nodes, false)?;
+            self.iteration += 1;
+            self.rec.set_time_sequence("iteration", self.iteration);
+            if let Some(n) = nodes.get(*node) {
+                self.state("search/selected", &n.state)?;
+            }
+        }
+        if self.iteration == 0 {
+            // The baseline alone emits no selections: one iteration per restart.
+            self.iteration = 1;
+            self.rec.set_time_sequence("iteration", 1);
+        }
+        self.text(e.describe(&self.names))?;
+        match e {
+            SearchEvent::SubgoalsProposed {
+                node,
+                object,
+                raw,
+                kept,
+            } => {
+                let pts = |v: &[crate::geometry::Vec2]| -> Vec<[f32; 2]> {
+                    v.iter().map(|p| to_screen(p.x, p.y)).collect()
+                };
+                self.log(
+                    "search/candidates/raw",
+                    &rerun::Points2D::new(pts(raw))
+                        .with_radii([0.015f32])
+                        .with_colors([c3([120, 120, 200])]),
+                )?;
+                self.log(
+                    "search/candidates/kept",
+                    &rerun::Points2D::new(pts(kept))
+                        .with_radii([0.03f32])
+                        .with_colors([c3([0, 200, 120])]),
+                )?;
+                if self.method == Some(Method::Btl)
+                    && let Some(n) = nodes.get(*node)
+                {
+                    self.density(&n.state, *object)?;
+                }
+            }
+            SearchEvent::SubproblemSolved { step, .. } => {
+                let strip = |v: &[crate::geometry::Vec2]| -> Vec<[f32; 2]> {
+                    v.iter().map(|p| to_screen(p.x, p.y)).collect()
+                };
+                self.approach_strips.push(strip(&step.approach));
+                self.solved_strips.push(strip(&step.carry));
+            }
+            SearchEvent::SubproblemFailed {
+                from,
+                object,
+                z,
+                reason,
+            } => {
+                if let Some(f) = self.failed.get_mut(*from) {
+                    *f += 1;
+                }
+                self.failed_points.push(to_screen(z.x, z.y));
+                let name = self.names.get(*object).map_or("?", String::as_str);
+                self.failed_labels.push(format!("{name}: {reason}"));
+            }
+            SearchEvent::Solved { node, .. } => self.solution = Some(*node),
+            _ => {}
+        }
+        Ok(())
+    }
+
+    fn density(&self, state: &State, object: usize) -> Result<(), RecordError> {
+        let d = subgoals::paths_density(
+            &self.world,
+            state,
+            object,
+            self.puzzle.bounds(),
+            self.btl_cell,
+            0.2,
+        );
+        let max = d.density.iter().copied().fold(0.0, f64::max);
+        let mut pts = Vec::new();
+        let mut colors = Vec::new();
+        for j in 0..d.height {
+            for i in 0..d.width {
+                let v = d.density[j * d.width + i];
+                if v > 0.0 && max > 0.0 {
+                    let c = d.center(i, j);
+                    pts.push(to_screen(c.x, c.y));
+                    let f = (v / max).sqrt();
+                    colors.push(Color::from_rgb(
+                        (255.0 * f) as u8,
+                        (80.0 * (1.0 - f)) as u8,
+                        (255.0 * (1.0 - f)) as u8,
+                    ));
+                }
+            }
+        }
+        self.log(
+            "search/btl_density",
+            &rerun::Points2D::new(pts)
+                .with_colors(colors)
+                .with_radii([(self.btl_cell / 2.0) as f32]),
+        )
+    }
+
+    /// Logs the plan as an animation on `plan_time`.
+    pub fn plan(&self, plan: &Plan) -> Result<(), RecordError> {
+        let frames = timeline::frames(&self.puzzle, plan, 0.05);
+        let goal = self.puzzle.goal_object();
+        let mut trace: Vec<[f32; 2]> = Vec::new();
+        for f in &frames {
+            self.rec.set_duration_secs("plan_time", f.time);
+            trace.push(to_screen(f.agent[0], f.agent[1]));
+            self.log(
+                "plan/agent",
+                &rerun::LineStrips2D::new([disk(f.agent, self.puzzle.agent.radius, 32)])
+                    .with_colors([c3([240, 150, 40])])
+                    .with_radii([0.012f32]),
+            )?;
+            self.log(
+                "plan/trace",
+                &rerun::LineStrips2D::new([trace.clone()])
+                    .with_colors([c3([240, 150, 40])])
+                    .with_radii([0.005f32]),
+            )?;
+            let centers: Vec<[f32; 2]> = f.objects.iter().map(|o| to_screen(o[0], o[1])).collect();
+            let colors: Vec<Color> = self
+                .puzzle
+                .objects
+                .iter()
+                .enumerate()
+                .map(|(i, o)| {
+                    if f.carried == Some(i) {
+                        c3(CARRIED)
+                    } else {
+                        rgb(o.color)
+                    }
+                })
+                .collect();
+            self.log(
+                "plan/objects",
+                &rerun::Points2D::new(centers)
+                    .with_colors(colors.clone())
+                    .with_radii([0.02f32])
+                    .with_labels(self.names.clone()),
+            )?;
+            let outlines: Vec<Vec<[f32; 2]>> = self
+                .puzzle
+                .objects
+                .iter()
+                .zip(&f.objects)
+                .map(|(o, at)| rounded_box_at(&o.shape, *at, 4))
+                .collect();
+            let widths: Vec<f32> = (0..outlines.len())
+                .map(|i| if f.carried == Some(i) { 0.03 } else { 0.012 })
+                .collect();
+            self.log(
+                "plan/outlines",
+                &rerun::LineStrips2D::new(outlines)
+                    .with_colors(colors)
+                    .with_radii(widths),
+            )?;
+        }
+        let _ = goal;
+        Ok(())
+    }
+
+    /// Ends the recording: the last iteration and the final tree, the plan's animation when the
+    /// search solved the puzzle, a closing log line, and the file flushed and finalised.
+    pub fn finish(&mut self, nodes: &[Node], status: &Status) -> Result<(), RecordError> {
+        if self.failed.len() < nodes.len() {
+            self.failed.resize(nodes.len(), 0);
+        }
+        if self.iteration == 0 {
+            self.iteration = 1;
+            self.rec.set_time_sequence("iteration", 1);
+        }
+        self.flush_iteration(nodes, true)?;
+        let line = match status {
+            Status::Solved(_) => format!(
+                "solved after {} iterations with {} configurations",
+                self.iteration,
+                nodes.len()
+            ),
+            Status::Exhausted => format!(
+                "not solved: every configuration tried ({} iterations, {} configurations)",
+                self.iteration,
+                nodes.len()
+            ),
+            Status::Running => format!(
+                "not solved: out of time after {} iterations ({} configurations)",
+                self.iteration,
+                nodes.len()
+            ),
+        };
+        self.text(line)?;
+        if let Status::Solved(plan) = status {
+            self.plan(plan)?;
+        }
+        self.close()
+    }
+
+    /// Flushes the file and writes its footer. Called by [`Recorder::finish`], and on drop.
+    pub fn close(&mut self) -> Result<(), RecordError> {
+        if self.finished {
+            return Ok(());
+        }
+        self.finished = true;
+        self.rec.flush_blocking().map_err(|e| self.fail(e))
+    }
+}
+
+impl Drop for Recorder {
+    fn drop(&mut self) {
+        let _ = self.close();
+    }
+}

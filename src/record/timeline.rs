@@ -1,0 +1,67 @@
+//! A plan as an animation: where the agent and every object are at a time, seconds.
+
+use crate::plan::{Plan, Segment};
+use crate::puzzle::Puzzle;
+
+/// Agent speed of the animation, meters per second.
+pub const SPEED: f64 = 1.0;
+
+/// One frame of a plan's animation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// Seconds from the start.
+    pub time: f64,
+    pub agent: [f64; 2],
+    /// Every object's center, in puzzle order.
+    pub objects: Vec<[f64; 2]>,
+    /// The object being carried.
+    pub carried: Option<usize>,
+}
+
+/// Frames every `dt` seconds along the plan at [`SPEED`], plus one at each segment's end. The
+/// last frame is the plan's end state. Objects a plan names that the puzzle lacks are ignored
+/// (plans are validated before they are animated).
+pub fn frames(puzzle: &Puzzle, plan: &Plan, dt: f64) -> Vec<Frame> {
+    let mut objects: Vec<[f64; 2]> = puzzle.objects.iter().map(|o| o.shape.center).collect();
+    let mut agent = puzzle.agent.start;
+    let mut t = 0.0;
+    let mut out = vec![Frame {
+        time: 0.0,
+        agent,
+        objects: objects.clone(),
+        carried: None,
+    }];
+    for seg in &plan.segments {
+        let (path, carry) = match seg {
+            Segment::Move { path } => (path, None),
+            Segment::Carry {
+                object,
+                grasp,
+                path,
+            } => (path, puzzle.object_index(object).map(|i| (i, *grasp))),
+        };
+        for w in path.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+            let steps = ((len / SPEED / dt).ceil() as usize).max(1);
+            for k in 1..=steps {
+                let f = k as f64 / steps as f64;
+                agent = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
+                if let Some((i, g)) = carry {
+                    objects[i] = [agent[0] + g[0], agent[1] + g[1]];
+                }
+                t += len / SPEED / steps as f64;
+                out.push(Frame {
+                    time: t,
+                    agent,
+                    objects: objects.clone(),
+                    carried: carry.map(|c| c.0),
+                });
+            }
+        }
+    }
+    if let Some(last) = out.last_mut() {
+        last.carried = None;
+    }
+    out
+}

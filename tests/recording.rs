@@ -1,0 +1,246 @@
+//! Rerun recordings read back: entity paths, the tree against the search's own counts, the
+//! plan's animation ending with the goal object in the goal region, and recordings of failed
+//! searches.
+#![cfg(feature = "rerun")]
+
+mod common;
+
+use std::collections::BTreeSet;
+use std::io::BufReader;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use rerun::TimelineName;
+use rerun::log::{Chunk, LogMsg};
+use subgoal::puzzle;
+use subgoal::record::Recorder;
+use subgoal::search::{ForwardSearch, SearchConfig, Status};
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("subgoal-rec-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir.join(name)
+}
+
+fn own(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("puzzles")
+        .join(name)
+}
+
+/// The recording's data chunks (the blueprint's are left out), and whether a blueprint came.
+fn read(path: &Path) -> (Vec<Chunk>, bool) {
+    let f = BufReader::new(std::fs::File::open(path).expect("recording exists"));
+    let mut chunks = Vec::new();
+    let mut blueprint = false;
+    for msg in re_log_encoding::DecoderApp::decode_lazy(f) {
+        match msg.expect("every message decodes") {
+            LogMsg::ArrowMsg(store, arrow) => {
+                if store.kind() == rerun::StoreKind::Recording {
+                    chunks.push(Chunk::from_arrow_msg(&arrow).expect("a chunk"));
+                } else {
+                    blueprint = true;
+                }
+            }
+            LogMsg::BlueprintActivationCommand(_) => blueprint = true,
+            LogMsg::SetStoreInfo(_) => {}
+        }
+    }
+    (chunks, blueprint)
+}
+
+fn paths(chunks: &[Chunk]) -> BTreeSet<String> {
+    chunks.iter().map(|c| c.entity_path().to_string()).collect()
+}
+
+/// The values of component `C` (descriptor `d`) at `entity` in the row with the latest time on
+/// `timeline`.
+fn latest<C: rerun::Component>(
+    chunks: &[Chunk],
+    entity: &str,
+    d: rerun::ComponentDescriptor,
+    timeline: &'static str,
+) -> Vec<C> {
+    let tl = TimelineName::from(timeline);
+    let mut best: Option<(i64, Vec<C>)> = None;
+    for c in chunks
+        .iter()
+        .filter(|c| c.entity_path().to_string() == entity)
+    {
+        let rows: Vec<Vec<C>> = c
+            .iter_component::<C>(d.component)
+            .map(|s| s.to_vec())
+            .collect();
+        for ((t, _), v) in c.iter_indices(&tl).zip(rows) {
+            if v.is_empty() {
+                continue;
+            }
+            let t = t.as_i64();
+            if best.as_ref().is_none_or(|(b, _)| t >= *b) {
+                best = Some((t, v));
+            }
+        }
+    }
+    best.map(|b| b.1).unwrap_or_default()
+}
+
+fn record_search(
+    puzzle_file: &Path,
+    method: &str,
+    seed: u64,
+    secs: u64,
+    out: &Path,
+) -> (usize, usize, Status) {
+    let p = puzzle::load(puzzle_file).unwrap().puzzle;
+    let cfg = SearchConfig::preset(method).unwrap();
+    let mut rec = Recorder::create(out, &p, Some(cfg.method), cfg.btl_cell).unwrap();
+    let mut search = ForwardSearch::new(p, cfg, seed);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
+    search.set_deadline(Some(deadline));
+    while *search.status() == Status::Running && std::time::Instant::now() < deadline {
+        for e in search.step() {
+            rec.on_event(&e, search.nodes()).unwrap();
+        }
+    }
+    let status = search.status().clone();
+    rec.finish(search.nodes(), &status).unwrap();
+    let nodes = search.nodes().len();
+    let edges = search.nodes().iter().filter(|n| n.parent.is_some()).count();
+    (nodes, edges, status)
+}
+
+#[test]
+fn a_solved_search_reads_back_with_its_tree_and_plan() {
+    let out = tmp("four-blocks.rrd");
+    let file = own("four-blocks.toml");
+    // A search that needs subproblems, so that the tree has more than the root.
+    let (nodes, edges, status) = record_search(&file, "rnd-fpr", 0, 60, &out);
+    assert!(matches!(status, Status::Solved(_)));
+    assert!(nodes > 1 && edges > 0, "{nodes} nodes");
+    let (chunks, blueprint) = read(&out);
+    assert!(blueprint, "the default layout is in the file");
+    let got = paths(&chunks);
+    for p in [
+        "/scene/walls",
+        "/scene/objects",
+        "/scene/goal",
+        "/search/tree",
+        "/log",
+        "/plan/agent",
+        "/plan/objects",
+        "/plan/trace",
+    ] {
+        assert!(got.contains(p), "{p} missing from {got:?}");
+    }
+    let ids: Vec<rerun::components::GraphNode> = latest(
+        &chunks,
+        "/search/tree",
+        rerun::GraphNodes::descriptor_node_ids(),
+        "iteration",
+    );
+    let es: Vec<rerun::components::GraphEdge> = latest(
+        &chunks,
+        "/search/tree",
+        rerun::GraphEdges::descriptor_edges(),
+        "iteration",
+    );
+    assert_eq!(ids.len(), nodes, "tree nodes = the search's configurations");
+    assert_eq!(es.len(), edges, "tree edges = solved subproblems kept");
+    // At the end of plan_time the goal object is in the goal region (y is logged negated).
+    let p = puzzle::load(&file).unwrap().puzzle;
+    let g = p.goal_object().unwrap();
+    let at: Vec<rerun::components::Position2D> = latest(
+        &chunks,
+        "/plan/objects",
+        rerun::Points2D::descriptor_positions(),
+        "plan_time",
+    );
+    assert_eq!(at.len(), p.objects.len());
+    let c = at[g].0;
+    assert!(
+        p.goal.contains([c.x() as f64, -c.y() as f64]),
+        "goal object ends at {c:?}"
+    );
+}
+
+#[test]
+fn a_failed_search_is_recorded_completely() {
+    let out = tmp("walled-in.rrd");
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/goal-walled-in.toml");
+    // Out of time after 2 s: the recording must still be complete.
+    let (nodes, _, status) = record_search(&file, "rnd-fpr", 0, 2, &out);
+    assert!(!matches!(status, Status::Solved(_)));
+    let (chunks, _) = read(&out);
+    let got = paths(&chunks);
+    assert!(
+        got.contains("/search/tree") && got.contains("/log"),
+        "{got:?}"
+    );
+    assert!(
+        !got.iter().any(|p| p.starts_with("/plan")),
+        "no plan: {got:?}"
+    );
+    let ids: Vec<rerun::components::GraphNode> = latest(
+        &chunks,
+        "/search/tree",
+        rerun::GraphNodes::descriptor_node_ids(),
+        "iteration",
+    );
+    assert_eq!(ids.len(), nodes);
+}
+
+#[test]
+fn solve_and_replay_write_recordings_on_the_command_line() {
+    let bin = env!("CARGO_BIN_EXE_subgoal");
+    let out = tmp("cli.rrd");
+    let plan = tmp("cli-plan.json");
+    let o = Command::new(bin)
+        .args([
+            "solve",
+            own("free-cube.toml").to_str().unwrap(),
+            "--method",
+            "btl",
+        ])
+        .args([
+            "--rerun",
+            out.to_str().unwrap(),
+            "--plan-out",
+            plan.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{o:?}");
+    let (chunks, _) = read(&out);
+    assert!(paths(&chunks).contains("/plan/agent"));
+    let replayed = tmp("replay.rrd");
+    let o = Command::new(bin)
+        .args(["replay", own("free-cube.toml").to_str().unwrap()])
+        .args([
+            "--plan",
+            plan.to_str().unwrap(),
+            "--rerun",
+            replayed.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{o:?}");
+    let got = paths(&read(&replayed).0);
+    assert!(
+        got.contains("/plan/objects") && got.contains("/scene/walls"),
+        "{got:?}"
+    );
+    // An invalid plan is refused and nothing is written.
+    let wrong = tmp("wrong.rrd");
+    let o = Command::new(bin)
+        .args(["replay", own("corner-cube.toml").to_str().unwrap()])
+        .args([
+            "--plan",
+            plan.to_str().unwrap(),
+            "--rerun",
+            wrong.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "{o:?}");
+    assert!(!wrong.exists());
+}
