@@ -128,7 +128,7 @@ fn validate_exit_codes() {
 #[test]
 fn every_subcommand_has_help_with_an_example() {
     for cmd in [
-        "check", "import", "export", "validate", "solve", "gen", "bench",
+        "check", "import", "export", "validate", "solve", "gen", "bench", "replay",
     ] {
         let o = subgoal(&[cmd, "--help"]);
         assert_eq!(o.status.code(), Some(0));

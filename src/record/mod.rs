@@ -337,7 +337,7 @@ impl Recorder {
                 }
             })
             .collect();
-        let positions: Vec<[f32; 2]> = pos.iter().map(|p| [p[0] * 40.0, p[1] * 40.0]).collect();
+        let positions: Vec<[f32; 2]> = pos.iter().map(|p| [p[0] * 120.0, p[1] * 60.0]).collect();
         self.log(
             "search/tree",
             &rerun::GraphNodes::new(ids.clone())
