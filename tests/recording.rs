@@ -244,3 +244,31 @@ fn solve_and_replay_write_recordings_on_the_command_line() {
     assert_eq!(o.status.code(), Some(1), "{o:?}");
     assert!(!wrong.exists());
 }
+
+#[test]
+fn ctrl_c_stops_the_search_and_still_finishes_the_recording() {
+    let out = tmp("interrupted.rrd");
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/goal-walled-in.toml");
+    let child = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args(["solve", file.to_str().unwrap(), "--timeout", "120"])
+        .args(["--rerun", out.to_str().unwrap()])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let k = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(k.success());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{o:?}");
+    let (chunks, blueprint) = read(&out);
+    assert!(blueprint);
+    let got = paths(&chunks);
+    assert!(
+        got.contains("/search/tree") && got.contains("/log"),
+        "{got:?}"
+    );
+}

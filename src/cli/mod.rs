@@ -5,6 +5,7 @@ mod bench;
 mod check;
 mod convert;
 mod generate;
+mod interrupt;
 mod record;
 mod replay;
 mod solve;

@@ -136,7 +136,11 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let mut recorder = super::record::start(args.rerun.as_deref(), &p, Some(method), btl_cell)?;
     let deadline = t0 + Duration::from_secs_f64(args.timeout);
     search.set_deadline(Some(deadline));
-    while *search.status() == Status::Running && Instant::now() < deadline {
+    let interrupted = super::interrupt::flag();
+    while *search.status() == Status::Running
+        && Instant::now() < deadline
+        && !interrupted.load(std::sync::atomic::Ordering::Relaxed)
+    {
         for e in search.step() {
             if args.verbose {
                 eprintln!(
@@ -150,6 +154,10 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     }
     let status = search.status().clone();
     super::record::finish(&mut recorder, search.nodes(), &status)?;
+    if interrupted.load(std::sync::atomic::Ordering::Relaxed) && status == Status::Running {
+        eprintln!("interrupted");
+        return Ok(super::interrupt::EXIT_INTERRUPTED);
+    }
     let secs = t0.elapsed().as_secs_f64();
     let c = search.counts();
     let counts = format!(

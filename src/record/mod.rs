@@ -369,8 +369,13 @@ impl Recorder {
                 self.state("search/selected", &n.state)?;
             }
         }
+        if self.method == Some(Method::Mbts) && matches!(e, SearchEvent::SolveTried { .. }) {
+            // The baseline alone selects nothing: each restart is one iteration.
+            self.flush_iteration(nodes, false)?;
+            self.iteration += 1;
+            self.rec.set_time_sequence("iteration", self.iteration);
+        }
         if self.iteration == 0 {
-            // The baseline alone emits no selections: one iteration per restart.
             self.iteration = 1;
             self.rec.set_time_sequence("iteration", 1);
         }
