@@ -8,8 +8,9 @@ use subgoal::search::{Method, Node, SearchEvent, Status};
 
 #[cfg(feature = "rerun")]
 pub type Rec = Option<(subgoal::record::Recorder, std::path::PathBuf)>;
+/// No recorder: this build has no Rerun support.
 #[cfg(not(feature = "rerun"))]
-pub type Rec = ();
+pub struct Rec;
 
 /// A recorder writing to `path`, if given.
 #[cfg(feature = "rerun")]
@@ -40,7 +41,7 @@ pub fn start(
             "this build of subgoal has no Rerun support: build it with the `rerun` feature"
         );
     }
-    Ok(())
+    Ok(Rec)
 }
 
 /// Records one search event.
