@@ -33,6 +33,7 @@ pub mod puzzle;
 #[cfg(feature = "rerun")]
 pub mod record;
 pub mod search;
+pub mod seed;
 pub mod state;
 pub mod subgoals;
 pub mod subproblem;

@@ -9,6 +9,7 @@ use crate::puzzle::{self, Demos, Puzzle};
 use crate::search::{SearchConfig, TABLE1};
 
 use super::BenchError;
+use crate::seed::mix;
 
 /// A scene of a bench, loaded.
 #[derive(Debug, Clone)]
@@ -128,12 +129,6 @@ pub struct Job {
     pub method: &'static str,
     pub run: u32,
     pub seed: u64,
-}
-
-fn mix(mut z: u64) -> u64 {
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
 }
 
 /// The seed of one run: a hash of the bench seed, the scene name, the method and the run, so

@@ -103,10 +103,9 @@ pub enum GenError {
 
 /// The RNG of scene `index` of seed `seed`.
 fn scene_rng(seed: u64, index: u64) -> ChaCha8Rng {
-    let mut z = seed ^ index.wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    ChaCha8Rng::seed_from_u64(z ^ (z >> 31))
+    ChaCha8Rng::seed_from_u64(crate::seed::mix(
+        seed ^ index.wrapping_mul(0x9E37_79B9_7F4A_7C15),
+    ))
 }
 
 /// Center of a cell in world coordinates, meters.

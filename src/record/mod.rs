@@ -58,6 +58,11 @@ fn rgb(c: [f64; 3]) -> Color {
     Color::from_rgb(q(c[0]), q(c[1]), q(c[2]))
 }
 
+/// Points in display coordinates.
+fn screen(v: &[crate::geometry::Vec2]) -> Vec<[f32; 2]> {
+    v.iter().map(|p| to_screen(p.x, p.y)).collect()
+}
+
 fn c3(c: [u8; 3]) -> Color {
     Color::from_rgb(c[0], c[1], c[2])
 }
@@ -240,6 +245,16 @@ impl Recorder {
         self.log("log", &rerun::TextLog::new(line))
     }
 
+    /// Every object's outline with its center at `at` (puzzle order).
+    fn outlines(&self, at: &[[f64; 2]]) -> Vec<Vec<[f32; 2]>> {
+        self.puzzle
+            .objects
+            .iter()
+            .zip(at)
+            .map(|(o, c)| rounded_box_at(&o.shape, *c, 4))
+            .collect()
+    }
+
     fn state(&self, prefix: &str, s: &State) -> Result<(), RecordError> {
         let a = [s.agent.x, s.agent.y];
         self.log(
@@ -248,13 +263,8 @@ impl Recorder {
                 .with_colors([c3([240, 150, 40])])
                 .with_radii([0.01f32]),
         )?;
-        let outlines: Vec<Vec<[f32; 2]>> = self
-            .puzzle
-            .objects
-            .iter()
-            .zip(&s.objects)
-            .map(|(o, p)| rounded_box_at(&o.shape, [p.x, p.y], 4))
-            .collect();
+        let at: Vec<[f64; 2]> = s.objects.iter().map(|p| [p.x, p.y]).collect();
+        let outlines = self.outlines(&at);
         self.log(
             &format!("{prefix}/objects"),
             &rerun::LineStrips2D::new(outlines)
@@ -387,18 +397,15 @@ impl Recorder {
                 raw,
                 kept,
             } => {
-                let pts = |v: &[crate::geometry::Vec2]| -> Vec<[f32; 2]> {
-                    v.iter().map(|p| to_screen(p.x, p.y)).collect()
-                };
                 self.log(
                     "search/candidates/raw",
-                    &rerun::Points2D::new(pts(raw))
+                    &rerun::Points2D::new(screen(raw))
                         .with_radii([0.015f32])
                         .with_colors([c3([120, 120, 200])]),
                 )?;
                 self.log(
                     "search/candidates/kept",
-                    &rerun::Points2D::new(pts(kept))
+                    &rerun::Points2D::new(screen(kept))
                         .with_radii([0.03f32])
                         .with_colors([c3([0, 200, 120])]),
                 )?;
@@ -409,11 +416,8 @@ impl Recorder {
                 }
             }
             SearchEvent::SubproblemSolved { step, .. } => {
-                let strip = |v: &[crate::geometry::Vec2]| -> Vec<[f32; 2]> {
-                    v.iter().map(|p| to_screen(p.x, p.y)).collect()
-                };
-                self.approach_strips.push(strip(&step.approach));
-                self.solved_strips.push(strip(&step.carry));
+                self.approach_strips.push(screen(&step.approach));
+                self.solved_strips.push(screen(&step.carry));
             }
             SearchEvent::SubproblemFailed {
                 from,
@@ -472,7 +476,6 @@ impl Recorder {
     /// Logs the plan as an animation on `plan_time`.
     pub fn plan(&self, plan: &Plan) -> Result<(), RecordError> {
         let frames = timeline::frames(&self.puzzle, plan, 0.05);
-        let goal = self.puzzle.goal_object();
         let mut trace: Vec<[f32; 2]> = Vec::new();
         for f in &frames {
             self.rec.set_duration_secs("plan_time", f.time);
@@ -510,13 +513,7 @@ impl Recorder {
                     .with_radii([0.02f32])
                     .with_labels(self.names.clone()),
             )?;
-            let outlines: Vec<Vec<[f32; 2]>> = self
-                .puzzle
-                .objects
-                .iter()
-                .zip(&f.objects)
-                .map(|(o, at)| rounded_box_at(&o.shape, *at, 4))
-                .collect();
+            let outlines = self.outlines(&f.objects);
             let widths: Vec<f32> = (0..outlines.len())
                 .map(|i| if f.carried == Some(i) { 0.03 } else { 0.012 })
                 .collect();
@@ -527,7 +524,6 @@ impl Recorder {
                     .with_radii(widths),
             )?;
         }
-        let _ = goal;
         Ok(())
     }
 
