@@ -21,6 +21,8 @@
 //! # }
 //! ```
 
+#[cfg(feature = "gui")]
+pub mod app;
 pub mod bench;
 pub mod fsutil;
 pub mod geometry;
@@ -32,6 +34,8 @@ pub mod plan;
 pub mod puzzle;
 #[cfg(feature = "rerun")]
 pub mod record;
+#[cfg(feature = "gui")]
+pub mod render;
 pub mod search;
 pub mod seed;
 pub mod state;

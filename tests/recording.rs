@@ -93,7 +93,7 @@ fn record_search(
 ) -> (usize, usize, Status) {
     let p = puzzle::load(puzzle_file).unwrap().puzzle;
     let cfg = SearchConfig::preset(method).unwrap();
-    let mut rec = Recorder::create(out, &p, Some(cfg.method), cfg.btl_cell).unwrap();
+    let mut rec = Recorder::create(out, &p, Some(cfg.method)).unwrap();
     let mut search = ForwardSearch::new(p, cfg, seed);
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
     search.set_deadline(Some(deadline));

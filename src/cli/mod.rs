@@ -4,9 +4,11 @@
 mod bench;
 mod check;
 mod convert;
+mod edit;
 mod generate;
 mod interrupt;
 mod record;
+mod render;
 mod replay;
 mod solve;
 mod validate;
@@ -19,14 +21,16 @@ use clap::{Parser, Subcommand};
 pub const EXIT_BAD_INPUT: u8 = 2;
 
 #[derive(Parser)]
-#[command(name = "subgoal", version, about = "Plan, check and convert sequential manipulation puzzles", long_about = None)]
+#[command(name = "subgoal", version, about = "Edit, plan, check and render sequential manipulation puzzles (no subcommand: open the editor)", long_about = None)]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand)]
 enum Command {
+    Edit(edit::Args),
+    Render(render::Args),
     Check(check::Args),
     Import(convert::ImportArgs),
     Export(convert::ExportArgs),
@@ -48,14 +52,19 @@ pub fn run() -> ExitCode {
         }
     };
     let result = match cli.command {
-        Command::Check(a) => check::run(a),
-        Command::Import(a) => convert::import(a),
-        Command::Export(a) => convert::export(a),
-        Command::Validate(a) => validate::run(a),
-        Command::Solve(a) => solve::run(a),
-        Command::Gen(a) => generate::run(a),
-        Command::Bench(a) => bench::run(a),
-        Command::Replay(a) => replay::run(a),
+        None => edit::run(edit::Args::default()),
+        Some(c) => match c {
+            Command::Edit(a) => edit::run(a),
+            Command::Render(a) => render::run(a),
+            Command::Check(a) => check::run(a),
+            Command::Import(a) => convert::import(a),
+            Command::Export(a) => convert::export(a),
+            Command::Validate(a) => validate::run(a),
+            Command::Solve(a) => solve::run(a),
+            Command::Gen(a) => generate::run(a),
+            Command::Bench(a) => bench::run(a),
+            Command::Replay(a) => replay::run(a),
+        },
     };
     match result {
         Ok(code) => ExitCode::from(code),

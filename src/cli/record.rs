@@ -14,15 +14,10 @@ pub struct Rec;
 
 /// A recorder writing to `path`, if given.
 #[cfg(feature = "rerun")]
-pub fn start(
-    path: Option<&Path>,
-    puzzle: &Puzzle,
-    method: Option<Method>,
-    btl_cell: f64,
-) -> anyhow::Result<Rec> {
+pub fn start(path: Option<&Path>, puzzle: &Puzzle, method: Option<Method>) -> anyhow::Result<Rec> {
     Ok(match path {
         Some(p) => Some((
-            subgoal::record::Recorder::create(p, puzzle, method, btl_cell)?,
+            subgoal::record::Recorder::create(p, puzzle, method)?,
             p.to_path_buf(),
         )),
         None => None,
@@ -34,7 +29,6 @@ pub fn start(
     path: Option<&Path>,
     _puzzle: &Puzzle,
     _method: Option<Method>,
-    _btl_cell: f64,
 ) -> anyhow::Result<Rec> {
     if path.is_some() {
         anyhow::bail!(

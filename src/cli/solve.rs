@@ -130,10 +130,10 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     );
     let name = cfg.name();
     let t0 = Instant::now();
-    let (method, btl_cell) = (cfg.method, cfg.btl_cell);
+    let method = cfg.method;
     let mut search = ForwardSearch::new(p.clone(), cfg, args.seed);
     let names: Vec<String> = p.objects.iter().map(|o| o.name.clone()).collect();
-    let mut recorder = super::record::start(args.rerun.as_deref(), &p, Some(method), btl_cell)?;
+    let mut recorder = super::record::start(args.rerun.as_deref(), &p, Some(method))?;
     let deadline = t0 + Duration::from_secs_f64(args.timeout);
     search.set_deadline(Some(deadline));
     let interrupted = super::interrupt::flag();

@@ -1,6 +1,7 @@
 //! Plans: what the agent does, as a sequence of free moves and carries, their JSON file format
 //! (docs/plan-format.md) and the independent validator.
 
+pub mod timeline;
 mod validate;
 
 pub use validate::{POSITION_EPS, PlanError, PlanFailure, PlanSummary, validate, validate_motion};

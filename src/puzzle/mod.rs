@@ -11,7 +11,8 @@ pub use demos::Demos;
 pub use error::{LoadError, line_column};
 pub use model::{Agent, Color, GoalRegion, HumSubgoal, Object, Puzzle, RoundedBox, Wall};
 pub use toml_format::{
-    FORMAT_VERSION, GOAL_OBJECT_COLOR, OBJECT_COLOR, WALL_COLOR, from_toml_str, to_toml_string,
+    FORMAT_VERSION, GOAL_OBJECT_COLOR, OBJECT_COLOR, WALL_COLOR, draft_from_toml_str,
+    from_toml_str, to_toml_string,
 };
 pub use validate::ModelError;
 
@@ -65,6 +66,23 @@ pub fn load(path: &Path) -> Result<Loaded, LoadError> {
                 warnings: imported.warnings,
             })
         }
+    }
+}
+
+/// Loads a puzzle that may not be plannable yet (the editor opens drafts): a `.toml` file's
+/// validation problem becomes a warning; a `.g` file is imported as by [`load`].
+pub fn load_draft(path: &Path) -> Result<Loaded, LoadError> {
+    match Format::of(path)? {
+        Format::Toml => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| LoadError::file(path, format!("cannot read: {e}")))?;
+            let (puzzle, problem) = draft_from_toml_str(&text, path)?;
+            Ok(Loaded {
+                puzzle,
+                warnings: problem.map(|e| e.to_string()).into_iter().collect(),
+            })
+        }
+        Format::Rai => load(path),
     }
 }
 

@@ -211,6 +211,20 @@ impl From<&Puzzle> for File {
 
 /// Parses and validates TOML puzzle text; `path` is used in error messages only.
 pub fn from_toml_str(text: &str, path: &Path) -> Result<Puzzle, LoadError> {
+    let (puzzle, problem) = draft_from_toml_str(text, path)?;
+    match problem {
+        Some(e) => Err(e),
+        None => Ok(puzzle),
+    }
+}
+
+/// Parses TOML puzzle text that may not be plannable yet (a draft saved from the editor):
+/// syntax and field errors are errors, and the first validation problem, with its line, comes
+/// back beside the puzzle.
+pub fn draft_from_toml_str(
+    text: &str,
+    path: &Path,
+) -> Result<(Puzzle, Option<LoadError>), LoadError> {
     let doc = DeTable::parse(text)
         .map_err(|e| LoadError::at(path, text, e.span().map(|s| s.start), None, e.message()))?;
     check_version(&doc, text, path)?;
@@ -226,11 +240,11 @@ pub fn from_toml_str(text: &str, path: &Path) -> Result<Puzzle, LoadError> {
         )
     })?;
     let puzzle = Puzzle::from(file);
-    puzzle.validate().map_err(|e| {
+    let problem = puzzle.validate().err().map(|e| {
         let offset = span_of(doc.get_ref(), &e.field).map(|s| s.start);
         LoadError::at(path, text, offset, Some(e.field.clone()), e.message.clone())
-    })?;
-    Ok(puzzle)
+    });
+    Ok((puzzle, problem))
 }
 
 /// The canonical TOML text of a puzzle. Non-finite numbers cannot be written in TOML's

@@ -19,7 +19,6 @@
 
 mod layout;
 mod shapes;
-pub mod timeline;
 
 use std::path::Path;
 
@@ -30,12 +29,11 @@ use rerun::blueprint::{
 };
 use rerun::{Color, RecordingStream};
 
-use crate::geometry::World;
 use crate::plan::Plan;
 use crate::puzzle::Puzzle;
 use crate::search::{Method, Node, SearchEvent, Status};
 use crate::state::State;
-use crate::subgoals;
+use crate::subgoals::DensityGrid;
 pub use layout::tidy;
 use shapes::{disk, rounded_box, rounded_box_at, to_screen};
 
@@ -73,9 +71,7 @@ pub struct Recorder {
     path: String,
     puzzle: Puzzle,
     names: Vec<String>,
-    world: World,
     method: Option<Method>,
-    btl_cell: f64,
     iteration: i64,
     last_tree_iteration: i64,
     failed: Vec<usize>,
@@ -89,12 +85,11 @@ pub struct Recorder {
 
 impl Recorder {
     /// Starts a recording into `path` with the default layout and the static scene. `method`
-    /// is the search's (`None` for a replayed plan); `btl_cell` its Btl grid cell, meters.
+    /// is the search's (`None` for a replayed plan).
     pub fn create(
         path: &Path,
         puzzle: &Puzzle,
         method: Option<Method>,
-        btl_cell: f64,
     ) -> Result<Recorder, RecordError> {
         let err = |m: String| RecordError::Write {
             path: path.display().to_string(),
@@ -108,10 +103,8 @@ impl Recorder {
             rec,
             path: path.display().to_string(),
             names: puzzle.objects.iter().map(|o| o.name.clone()).collect(),
-            world: World::new(puzzle),
             puzzle: puzzle.clone(),
             method,
-            btl_cell,
             iteration: 0,
             last_tree_iteration: -1,
             failed: Vec::new(),
@@ -392,10 +385,7 @@ impl Recorder {
         self.text(e.describe(&self.names))?;
         match e {
             SearchEvent::SubgoalsProposed {
-                node,
-                object,
-                raw,
-                kept,
+                raw, kept, density, ..
             } => {
                 self.log(
                     "search/candidates/raw",
@@ -409,10 +399,8 @@ impl Recorder {
                         .with_radii([0.03f32])
                         .with_colors([c3([0, 200, 120])]),
                 )?;
-                if self.method == Some(Method::Btl)
-                    && let Some(n) = nodes.get(*node)
-                {
-                    self.density(&n.state, *object)?;
+                if let Some(d) = density {
+                    self.density(d)?;
                 }
             }
             SearchEvent::SubproblemSolved { step, .. } => {
@@ -438,15 +426,7 @@ impl Recorder {
         Ok(())
     }
 
-    fn density(&self, state: &State, object: usize) -> Result<(), RecordError> {
-        let d = subgoals::paths_density(
-            &self.world,
-            state,
-            object,
-            self.puzzle.bounds(),
-            self.btl_cell,
-            0.2,
-        );
+    fn density(&self, d: &DensityGrid) -> Result<(), RecordError> {
         let max = d.density.iter().copied().fold(0.0, f64::max);
         let mut pts = Vec::new();
         let mut colors = Vec::new();
@@ -469,13 +449,13 @@ impl Recorder {
             "search/btl_density",
             &rerun::Points2D::new(pts)
                 .with_colors(colors)
-                .with_radii([(self.btl_cell / 2.0) as f32]),
+                .with_radii([(d.cell / 2.0) as f32]),
         )
     }
 
     /// Logs the plan as an animation on `plan_time`.
     pub fn plan(&self, plan: &Plan) -> Result<(), RecordError> {
-        let frames = timeline::frames(&self.puzzle, plan, 0.05);
+        let frames = crate::plan::timeline::frames(&self.puzzle, plan, 0.05);
         let mut trace: Vec<[f32; 2]> = Vec::new();
         for f in &frames {
             self.rec.set_duration_secs("plan_time", f.time);

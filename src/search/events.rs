@@ -1,9 +1,12 @@
 //! What the forward search reports, one event at a time: the GUI stepper, the recorder and the
 //! benchmark consume these; the search knows nothing of them.
 
+use std::sync::Arc;
+
 use crate::geometry::Vec2;
 use crate::lgp::SolveFailure;
 use crate::plan::Plan;
+use crate::subgoals::DensityGrid;
 use crate::subproblem::{PickPlace, SubFailure};
 
 /// One event of the forward search. Node indices refer to [`super::ForwardSearch::nodes`].
@@ -23,12 +26,13 @@ pub enum SearchEvent {
     /// `reachable(x, o)` said the agent cannot get to an object.
     Unreachable { node: usize, object: usize },
     /// Subgoal candidates for an object: all generated, and those kept (filtered and sampled,
-    /// the trivial subgoal last).
+    /// the trivial subgoal last). Btl also reports the paths density it sampled from.
     SubgoalsProposed {
         node: usize,
         object: usize,
         raw: Vec<Vec2>,
         kept: Vec<Vec2>,
+        density: Option<Arc<DensityGrid>>,
     },
     /// A subproblem was solved and gave a new configuration.
     SubproblemSolved {
@@ -83,6 +87,7 @@ impl SearchEvent {
                 object,
                 raw,
                 kept,
+                ..
             } => {
                 let k: Vec<String> = kept.iter().map(xy).collect();
                 format!(

@@ -17,6 +17,7 @@ pub use reject::{MAX_SIMILAR, similarity_key};
 pub use score::score;
 
 use std::collections::HashMap;
+use std::sync::Arc;
 use std::time::Instant;
 
 use rand::seq::{IndexedRandom, SliceRandom};
@@ -39,6 +40,9 @@ pub const MAX_VISITS: u32 = 2;
 pub const NUDGE_STEPS: [f64; 7] = [-0.1, -0.05, -0.025, 0.0, 0.025, 0.05, 0.1];
 /// Restarts of the baseline alone before it gives up (each is a full skeleton search).
 pub const MBTS_RESTARTS: usize = 25;
+
+/// Raw subgoal candidates, the kept ones, and the Btl density they came from.
+type Proposal = (Vec<Vec2>, Vec<Vec2>, Option<Arc<subgoals::DensityGrid>>);
 
 /// A configuration in the list L.
 #[derive(Debug, Clone, PartialEq)]
@@ -243,9 +247,11 @@ impl ForwardSearch {
         cs.is_free(x.agent) && lattice_path(&cs, x.agent, target, &[Vec2::ZERO], &cfg).is_some()
     }
 
-    /// `propose_subgoals(x, o)`: (raw candidates, kept ones with the trivial subgoal last).
-    fn propose(&mut self, x: &State, o: usize) -> (Vec<Vec2>, Vec<Vec2>) {
+    /// `propose_subgoals(x, o)`: (raw candidates, kept ones with the trivial subgoal last, the
+    /// Btl paths density they were drawn from).
+    fn propose(&mut self, x: &State, o: usize) -> Proposal {
         let t0 = Instant::now();
+        let mut density = None;
         let raw = match self.cfg.method {
             crate::search::Method::Rnd | crate::search::Method::Mbts => {
                 subgoals::random_candidates(
@@ -260,7 +266,9 @@ impl ForwardSearch {
             crate::search::Method::Btl => {
                 let d =
                     subgoals::paths_density(&self.world, x, o, self.bounds, self.cfg.btl_cell, 0.2);
-                d.sample(self.cfg.candidates, &mut self.rng)
+                let raw = d.sample(self.cfg.candidates, &mut self.rng);
+                density = Some(Arc::new(d));
+                raw
             }
             crate::search::Method::Hum => subgoals::human_candidates(&self.puzzle, o),
         };
@@ -291,7 +299,7 @@ impl ForwardSearch {
             }
         }
         pool.push(here);
-        (raw, pool)
+        (raw, pool, density)
     }
 
     fn steps_to(&self, mut node: usize) -> Vec<PickPlace> {
@@ -385,12 +393,13 @@ impl ForwardSearch {
                 events.push(SearchEvent::Unreachable { node, object: o });
                 continue;
             }
-            let (raw, kept) = self.propose(&x, o);
+            let (raw, kept, density) = self.propose(&x, o);
             events.push(SearchEvent::SubgoalsProposed {
                 node,
                 object: o,
                 raw,
                 kept: kept.clone(),
+                density,
             });
             for z in kept {
                 if self.late() {

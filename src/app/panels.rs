@@ -1,0 +1,593 @@
+//! The panels around the canvas: the menu and tool bars, the status bar, the properties and
+//! problems of the puzzle (right), the search stepper with its tree and the playback (left).
+
+use egui::{DragValue, RichText};
+
+use super::files::Purpose;
+use super::stepper::tree_rows;
+use super::tools::{Selection, Tool};
+use super::{EditorApp, Pending};
+use crate::search::{SearchConfig, Status, TABLE1};
+
+pub(super) fn menu_bar(app: &mut EditorApp, ui: &mut egui::Ui) {
+    egui::Panel::top("subgoal menu").show(ui, |ui| {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| {
+                if ui.button("New").clicked() {
+                    if app.doc.dirty() {
+                        app.pending = Some(Pending::New);
+                    } else {
+                        app.new_now();
+                    }
+                }
+                if ui.button("Open...").clicked() {
+                    app.choose(Purpose::Open);
+                }
+                ui.menu_button("Open recent", |ui| {
+                    if app.recent.items.is_empty() {
+                        ui.label("(none)");
+                    }
+                    for p in app.recent.items.clone() {
+                        if ui.button(p.display().to_string()).clicked() {
+                            app.request_open(p);
+                        }
+                    }
+                });
+                ui.separator();
+                if ui.button("Save").clicked() {
+                    app.save();
+                }
+                if ui.button("Save as...").clicked() {
+                    app.choose(Purpose::SaveAs);
+                }
+                ui.separator();
+                if ui.button("Open plan...").clicked() {
+                    app.choose(Purpose::OpenPlan);
+                }
+                if ui.button("Export view as PNG...").clicked() {
+                    app.choose(Purpose::ExportPng);
+                }
+            });
+            ui.menu_button("Edit", |ui| {
+                if ui
+                    .add_enabled(app.doc.can_undo(), egui::Button::new("Undo"))
+                    .clicked()
+                {
+                    app.doc.undo();
+                }
+                if ui
+                    .add_enabled(app.doc.can_redo(), egui::Button::new("Redo"))
+                    .clicked()
+                {
+                    app.doc.redo();
+                }
+            });
+            ui.menu_button("View", |ui| {
+                if ui.button("Fit to scene").clicked() {
+                    app.canvas.fit(app.doc.puzzle().bounds());
+                }
+                ui.checkbox(&mut app.canvas.grid, "Grid");
+                ui.checkbox(&mut app.canvas.snap, "Snap to grid");
+            });
+        });
+        ui.horizontal(|ui| {
+            for t in Tool::ALL {
+                if ui
+                    .selectable_label(app.tool == t, t.label())
+                    .on_hover_text(t.tip())
+                    .clicked()
+                {
+                    app.tool = t;
+                }
+            }
+            ui.separator();
+            if ui
+                .add_enabled(app.doc.can_undo(), egui::Button::new("Undo"))
+                .on_hover_text("Undo (Ctrl+Z)")
+                .clicked()
+            {
+                app.doc.undo();
+            }
+            if ui
+                .add_enabled(app.doc.can_redo(), egui::Button::new("Redo"))
+                .on_hover_text("Redo (Ctrl+Shift+Z)")
+                .clicked()
+            {
+                app.doc.redo();
+            }
+            ui.separator();
+            if ui
+                .button("Fit")
+                .on_hover_text("Fit the view to the scene (F)")
+                .clicked()
+            {
+                app.canvas.fit(app.doc.puzzle().bounds());
+            }
+            ui.checkbox(&mut app.canvas.grid, "Grid");
+            ui.checkbox(&mut app.canvas.snap, "Snap");
+            let l = ui.label("step");
+            ui.add(
+                DragValue::new(&mut app.canvas.step)
+                    .range(0.005..=1.0)
+                    .speed(0.005)
+                    .suffix(" m"),
+            )
+            .labelled_by(l.id)
+            .on_hover_text("Grid step");
+        });
+    });
+}
+
+pub(super) fn status_bar(app: &mut EditorApp, ui: &mut egui::Ui) {
+    egui::Panel::bottom("subgoal status").show(ui, |ui| {
+        ui.horizontal(|ui| {
+            match app.canvas.cursor {
+                Some([x, y]) => ui.monospace(format!("x {x:>8.3} m  y {y:>8.3} m")),
+                None => ui.monospace("x        - m  y        - m"),
+            };
+            ui.separator();
+            ui.label(format!("{:.0} px/m", app.canvas.view.px_per_m));
+            ui.separator();
+            ui.label(format!("tool: {}", app.tool.label()));
+            ui.separator();
+            let (interval, cpu) = app.stats.shown;
+            ui.label(format!("frame {interval:.1} ms, cpu {cpu:.1} ms"));
+            if let Some(n) = &app.notice {
+                ui.separator();
+                ui.label(n);
+            }
+        });
+    });
+}
+
+pub(super) fn right_panel(app: &mut EditorApp, ui: &mut egui::Ui) {
+    egui::Panel::right("subgoal properties")
+        .default_size(270.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                ui.heading("Puzzle");
+                let mut name = app.doc.puzzle().name.clone();
+                ui.horizontal(|ui| {
+                    let l = ui.label("Name");
+                    if ui
+                        .text_edit_singleline(&mut name)
+                        .labelled_by(l.id)
+                        .changed()
+                    {
+                        app.doc.edit(|p| p.name = name.clone());
+                    }
+                });
+                let mut agent_r = app.doc.puzzle().agent.radius;
+                ui.horizontal(|ui| {
+                    let l = ui.label("Agent radius");
+                    if ui
+                        .add(
+                            DragValue::new(&mut agent_r)
+                                .range(0.01..=5.0)
+                                .speed(0.005)
+                                .suffix(" m"),
+                        )
+                        .labelled_by(l.id)
+                        .changed()
+                    {
+                        app.doc.edit(|p| p.agent.radius = agent_r);
+                    }
+                });
+                ui.separator();
+                properties(app, ui);
+                ui.separator();
+                ui.heading(format!("Problems ({})", app.problems.len()));
+                if app.problems.is_empty() {
+                    ui.label("none: the puzzle can be planned");
+                }
+                for pr in app.problems.clone() {
+                    let r = ui.selectable_label(
+                        false,
+                        RichText::new(&pr.message).color(egui::Color32::from_rgb(180, 20, 20)),
+                    );
+                    if r.clicked() && pr.about.is_some() {
+                        app.selection = pr.about;
+                    }
+                }
+            });
+        });
+}
+
+/// Numeric fields of the selection.
+fn properties(app: &mut EditorApp, ui: &mut egui::Ui) {
+    let Some(sel) = app.selection else {
+        ui.label("Nothing selected. Click a thing with the Select tool.");
+        return;
+    };
+    let mut p = app.doc.puzzle().clone();
+    let mut delete = false;
+    match sel {
+        Selection::Wall(i) if i < p.walls.len() => {
+            let l = ui.heading(format!("Wall {}", p.walls[i].name));
+            ui.text_edit_singleline(&mut p.walls[i].name)
+                .labelled_by(l.id);
+            box_fields(ui, &mut p.walls[i].shape);
+            delete = ui.button("Delete wall").clicked();
+        }
+        Selection::Object(i) if i < p.objects.len() => {
+            let l = ui.heading(format!("Object {}", p.objects[i].name));
+            ui.text_edit_singleline(&mut p.objects[i].name)
+                .labelled_by(l.id);
+            box_fields(ui, &mut p.objects[i].shape);
+            let mut goal = p.objects[i].goal;
+            if ui.checkbox(&mut goal, "Goal object").changed() {
+                for (k, o) in p.objects.iter_mut().enumerate() {
+                    o.goal = goal && k == i;
+                }
+            }
+            let hums = p
+                .hum_subgoals
+                .iter()
+                .filter(|h| h.object.as_deref() == Some(p.objects[i].name.as_str()))
+                .count();
+            ui.label(format!(
+                "{hums} Hum subgoals; the Hum tool adds more for this object"
+            ));
+            delete = ui.button("Delete object").clicked();
+        }
+        Selection::Goal => {
+            ui.heading("Goal region");
+            xy(ui, "Center", &mut p.goal.center);
+            xy(ui, "Size", &mut p.goal.size);
+            p.goal.size = p.goal.size.map(|v| v.max(0.01));
+        }
+        Selection::Agent => {
+            ui.heading("Agent start");
+            xy(ui, "Start", &mut p.agent.start);
+            let l = ui.label("Workspace limits [x_min, x_max, y_min, y_max]");
+            ui.horizontal(|ui| {
+                for v in &mut p.agent.limits {
+                    ui.add(DragValue::new(v).speed(0.01)).labelled_by(l.id);
+                }
+            });
+        }
+        Selection::Hum(i) if i < p.hum_subgoals.len() => {
+            ui.heading(format!("Hum subgoal {}", i + 1));
+            xy(ui, "Position", &mut p.hum_subgoals[i].position);
+            let names: Vec<String> = p.objects.iter().map(|o| o.name.clone()).collect();
+            let current = p.hum_subgoals[i]
+                .object
+                .clone()
+                .unwrap_or_else(|| "(any object)".into());
+            egui::ComboBox::from_label("Object")
+                .selected_text(current)
+                .show_ui(ui, |ui| {
+                    ui.selectable_value(&mut p.hum_subgoals[i].object, None, "(any object)");
+                    for n in names {
+                        ui.selectable_value(&mut p.hum_subgoals[i].object, Some(n.clone()), n);
+                    }
+                });
+            ui.horizontal(|ui| {
+                if ui
+                    .add_enabled(i > 0, egui::Button::new("Earlier"))
+                    .clicked()
+                {
+                    p.hum_subgoals.swap(i, i - 1);
+                    app.selection = Some(Selection::Hum(i - 1));
+                }
+                if ui
+                    .add_enabled(i + 1 < p.hum_subgoals.len(), egui::Button::new("Later"))
+                    .clicked()
+                {
+                    p.hum_subgoals.swap(i, i + 1);
+                    app.selection = Some(Selection::Hum(i + 1));
+                }
+            });
+            delete = ui.button("Delete subgoal").clicked();
+        }
+        _ => {
+            app.selection = None;
+            return;
+        }
+    }
+    if &p != app.doc.puzzle() {
+        app.doc.edit(|q| *q = p);
+    }
+    if delete {
+        app.doc.edit(|q| super::tools::delete(q, sel));
+        app.selection = None;
+    }
+}
+
+fn xy(ui: &mut egui::Ui, label: &str, v: &mut [f64; 2]) {
+    ui.horizontal(|ui| {
+        let l = ui.label(label);
+        ui.add(
+            DragValue::new(&mut v[0])
+                .speed(0.005)
+                .prefix("x ")
+                .suffix(" m"),
+        )
+        .labelled_by(l.id);
+        ui.add(
+            DragValue::new(&mut v[1])
+                .speed(0.005)
+                .prefix("y ")
+                .suffix(" m"),
+        )
+        .labelled_by(l.id);
+    });
+}
+
+fn box_fields(ui: &mut egui::Ui, b: &mut crate::puzzle::RoundedBox) {
+    xy(ui, "Center", &mut b.center);
+    xy(ui, "Size", &mut b.size);
+    b.size = b.size.map(|v| v.max(0.01));
+    let max = b.size[0].min(b.size[1]) / 2.0;
+    ui.horizontal(|ui| {
+        let l = ui.label("Corner radius");
+        ui.add(
+            DragValue::new(&mut b.radius)
+                .range(0.0..=max)
+                .speed(0.002)
+                .suffix(" m"),
+        )
+        .labelled_by(l.id);
+    });
+    b.radius = b.radius.clamp(0.0, max);
+    let mut deg = b.angle.to_degrees();
+    ui.horizontal(|ui| {
+        let l = ui.label("Angle");
+        if ui
+            .add(DragValue::new(&mut deg).speed(0.5).suffix(" deg"))
+            .labelled_by(l.id)
+            .changed()
+        {
+            b.angle = deg.to_radians();
+        }
+    });
+}
+
+pub(super) fn left_panel(app: &mut EditorApp, ui: &mut egui::Ui) {
+    egui::Panel::left("subgoal search")
+        .default_size(300.0)
+        .show(ui, |ui| {
+            ui.heading("Search");
+            search_settings(app, ui);
+            ui.separator();
+            search_controls(app, ui);
+            ui.separator();
+            tree(app, ui);
+            playback(app, ui);
+        });
+}
+
+fn search_settings(app: &mut EditorApp, ui: &mut egui::Ui) {
+    let before = (app.preset.clone(), app.config.clone(), app.seed);
+    egui::ComboBox::from_label("Method")
+        .selected_text(app.preset.clone())
+        .show_ui(ui, |ui| {
+            for name in TABLE1 {
+                ui.selectable_value(&mut app.preset, name.to_string(), name);
+            }
+        });
+    if app.preset != before.0
+        && let Some(c) = SearchConfig::preset(&app.preset)
+    {
+        app.config = c;
+    }
+    if app.config.method != crate::search::Method::Mbts {
+        ui.horizontal(|ui| {
+            ui.checkbox(&mut app.config.filter, "Filter")
+                .on_hover_text("keep the candidates whose hypothetical configuration scores best");
+            ui.checkbox(&mut app.config.prio, "Prio")
+                .on_hover_text("select configurations by score");
+            ui.checkbox(&mut app.config.reject, "Reject")
+                .on_hover_text("at most two similar configurations");
+        });
+        app.preset = app.config.name();
+    }
+    ui.horizontal(|ui| {
+        let l = ui.label("Seed");
+        ui.add(DragValue::new(&mut app.seed)).labelled_by(l.id);
+    });
+    if (app.preset.clone(), app.config.clone(), app.seed) != before
+        && app
+            .stepper
+            .as_ref()
+            .is_some_and(|s| s.counts.iterations > 0)
+    {
+        ui.label(RichText::new("settings changed: Reset to apply").italics());
+    }
+}
+
+fn search_controls(app: &mut EditorApp, ui: &mut egui::Ui) {
+    let can_search = app.problems.is_empty();
+    let stale = app.stepper.is_some() && !app.search_current();
+    let running = app.stepper.as_ref().is_some_and(|s| s.running);
+    let ended = app
+        .stepper
+        .as_ref()
+        .is_some_and(|s| app.search_current() && s.status != Status::Running);
+    ui.horizontal(|ui| {
+        if ui
+            .add_enabled(can_search && !running && !ended, egui::Button::new("Step"))
+            .on_hover_text("one iteration of Alg. 1")
+            .clicked()
+        {
+            app.step_search();
+        }
+        if running {
+            if ui.button("Pause").clicked()
+                && let Some(s) = &mut app.stepper
+            {
+                s.pause();
+            }
+        } else if ui
+            .add_enabled(can_search && !ended, egui::Button::new("Run"))
+            .clicked()
+        {
+            app.run_search();
+        }
+        if ui
+            .add_enabled(can_search, egui::Button::new("Reset"))
+            .on_hover_text("a fresh search of the puzzle as it is now")
+            .clicked()
+        {
+            app.reset_search();
+        }
+    });
+    if !can_search {
+        ui.label("fix the puzzle's problems to search");
+    }
+    if stale {
+        ui.label(RichText::new("the puzzle changed since this search started").italics());
+    }
+    if let Some(s) = &app.stepper {
+        ui.label(format!(
+            "iteration {}   configurations {}   time {:.3} s",
+            s.counts.iterations,
+            s.nodes.len(),
+            s.elapsed.as_secs_f64()
+        ));
+        ui.label(format!(
+            "subproblems {} tried, {} solved",
+            s.counts.subproblems, s.counts.solved_subproblems
+        ));
+        let status = match &s.status {
+            Status::Running if s.running => "running".to_string(),
+            Status::Running => "paused".to_string(),
+            Status::Solved(p) => format!("solved: {} segments, validated", p.segments.len()),
+            Status::Exhausted => "exhausted: no plan".to_string(),
+        };
+        ui.label(RichText::new(status).strong());
+    }
+    ui.horizontal_wrapped(|ui| {
+        ui.checkbox(&mut app.overlays.raw, "raw");
+        ui.checkbox(&mut app.overlays.kept, "kept");
+        ui.checkbox(&mut app.overlays.density, "density");
+        ui.checkbox(&mut app.overlays.failed, "failed");
+        ui.checkbox(&mut app.overlays.edges, "edges");
+    });
+}
+
+fn tree(app: &mut EditorApp, ui: &mut egui::Ui) {
+    let Some(s) = &app.stepper else {
+        ui.label("Step or Run to search the puzzle.");
+        return;
+    };
+    ui.label(RichText::new("Configurations (click to show)").strong());
+    let rows = tree_rows(&s.nodes);
+    let names: Vec<String> = s.puzzle.objects.iter().map(|o| o.name.clone()).collect();
+    let mut clicked = None;
+    let row_h = ui.text_style_height(&egui::TextStyle::Body) + 2.0;
+    egui::ScrollArea::vertical()
+        .id_salt("subgoal tree")
+        .max_height(ui.available_height() * 0.55)
+        .auto_shrink([false, true])
+        .show_rows(ui, row_h, rows.len(), |ui, range| {
+            for &(n, depth) in &rows[range] {
+                let node = &s.nodes[n];
+                let via = node.parent.as_ref().map_or(String::new(), |(_, step)| {
+                    format!(
+                        " <- {}",
+                        names.get(step.grasp.object).map_or("?", String::as_str)
+                    )
+                });
+                let text = format!(
+                    "{}x{n}  s={:.3}  v={}{via}",
+                    "  ".repeat(depth.min(40)),
+                    node.score,
+                    node.visits
+                );
+                let shown = app.view_node == Some(n);
+                if ui.selectable_label(shown, text).clicked() {
+                    clicked = Some(n);
+                }
+            }
+        });
+    if let Some(n) = clicked {
+        app.view_node = if app.view_node == Some(n) {
+            None
+        } else {
+            Some(n)
+        };
+        if let Some(pb) = &mut app.playback {
+            pb.active = false;
+        }
+    }
+    let s = app.stepper.as_ref().expect("checked above");
+    if let Some(n) = app.view_node.filter(|n| *n < s.nodes.len()) {
+        ui.label(format!("x{n}: {} failed subproblems", s.failures[n].len()));
+        egui::ScrollArea::vertical()
+            .id_salt("subgoal failures")
+            .max_height(100.0)
+            .show(ui, |ui| {
+                for f in &s.failures[n] {
+                    ui.label(format!(
+                        "{} to ({:.2}, {:.2}): {}",
+                        names.get(f.object).map_or("?", String::as_str),
+                        f.z.x,
+                        f.z.y,
+                        f.reason
+                    ));
+                }
+            });
+        if ui.button("Back to editing (Esc)").clicked() {
+            app.view_node = None;
+        }
+    }
+    egui::CollapsingHeader::new("Log").show(ui, |ui| {
+        egui::ScrollArea::vertical()
+            .id_salt("subgoal log")
+            .max_height(160.0)
+            .stick_to_bottom(true)
+            .show(ui, |ui| {
+                for l in s.log.iter().rev().take(200).rev() {
+                    ui.label(RichText::new(l).small());
+                }
+            });
+    });
+}
+
+fn playback(app: &mut EditorApp, ui: &mut egui::Ui) {
+    let Some(pb) = &mut app.playback else {
+        return;
+    };
+    ui.separator();
+    ui.label(RichText::new("Plan").strong());
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut pb.active, "Show");
+        let label = if pb.playing { "Pause" } else { "Play" };
+        if ui.button(label).clicked() {
+            if !pb.playing && pb.time >= pb.duration() {
+                pb.time = 0.0;
+            }
+            pb.playing = !pb.playing;
+            pb.active = true;
+        }
+        let l = ui.label("speed");
+        ui.add(
+            DragValue::new(&mut pb.speed)
+                .range(0.1..=20.0)
+                .speed(0.05)
+                .suffix("x"),
+        )
+        .labelled_by(l.id);
+    });
+    let d = pb.duration();
+    if ui
+        .add(
+            egui::Slider::new(&mut pb.time, 0.0..=d)
+                .suffix(" s")
+                .text("time"),
+        )
+        .changed()
+    {
+        pb.active = true;
+    }
+    ui.label(format!(
+        "{} segments, {:.2} m, {} carries",
+        pb.plan.segments.len(),
+        pb.plan.length(),
+        pb.plan.carries()
+    ));
+    if pb.active {
+        app.view_node = None;
+    }
+}

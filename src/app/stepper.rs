@@ -1,0 +1,338 @@
+//! The search stepper: the forward search (Alg. 1) on a worker thread, driven by Step / Run /
+//! Pause / Reset, and what the UI knows of it, rebuilt from the search's events.
+//!
+//! The worker runs [`ForwardSearch::step`], one iteration at a time, and sends every
+//! iteration's events with the configurations it added; the UI never waits for it.
+
+use std::sync::Arc;
+use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
+use std::time::{Duration, Instant};
+
+use crate::geometry::Vec2;
+use crate::plan::Plan;
+use crate::puzzle::Puzzle;
+use crate::search::{Counts, ForwardSearch, Node, SearchConfig, SearchEvent, Status};
+use crate::subgoals::DensityGrid;
+use crate::subproblem::SubFailure;
+
+/// Lines of the event log kept in the UI.
+pub const LOG_LINES: usize = 2000;
+
+enum Command {
+    Step,
+    Run,
+    Pause,
+}
+
+/// What the worker reports after each iteration (and once at the start).
+struct Update {
+    /// Configurations added since the last update.
+    new_nodes: Vec<Node>,
+    /// The visit count of every configuration.
+    visits: Vec<u32>,
+    events: Vec<SearchEvent>,
+    counts: Counts,
+    status: Status,
+    /// Time spent in the search, excluding waits for commands.
+    elapsed: Duration,
+    running: bool,
+}
+
+/// Subgoal candidates proposed while expanding a configuration.
+#[derive(Debug, Clone)]
+pub struct Proposal {
+    pub object: usize,
+    pub raw: Vec<Vec2>,
+    pub kept: Vec<Vec2>,
+    pub density: Option<Arc<DensityGrid>>,
+}
+
+/// A subproblem that failed while expanding a configuration.
+#[derive(Debug, Clone, Copy)]
+pub struct Failure {
+    pub object: usize,
+    pub z: Vec2,
+    pub reason: SubFailure,
+}
+
+/// One search, as the UI sees it.
+pub struct Stepper {
+    tx: Sender<Command>,
+    rx: Receiver<Update>,
+    /// The puzzle the search runs on (the editor's puzzle may have changed since).
+    pub puzzle: Puzzle,
+    pub config: SearchConfig,
+    pub seed: u64,
+    /// The list L, as far as reported.
+    pub nodes: Vec<Node>,
+    /// Per configuration: the candidates proposed and the subproblems failed when it was
+    /// expanded.
+    pub proposals: Vec<Vec<Proposal>>,
+    pub failures: Vec<Vec<Failure>>,
+    /// The configuration selected by the last iteration.
+    pub last_selected: Option<usize>,
+    /// The event log, oldest first, at most [`LOG_LINES`].
+    pub log: Vec<String>,
+    pub counts: Counts,
+    pub status: Status,
+    pub elapsed: Duration,
+    /// Whether the worker is running freely (Run) rather than waiting for a Step.
+    pub running: bool,
+    /// Whether a Step was sent and not yet answered.
+    pub pending_steps: usize,
+    names: Vec<String>,
+}
+
+impl Stepper {
+    /// Starts a worker with a fresh search of `puzzle` (which must be valid) and waits for
+    /// nothing: x0 arrives with the first update.
+    pub fn start(
+        puzzle: Puzzle,
+        config: SearchConfig,
+        seed: u64,
+        ctx: Option<egui::Context>,
+    ) -> Self {
+        let (tx, cmd_rx) = mpsc::channel();
+        let (up_tx, rx) = mpsc::channel();
+        let search = ForwardSearch::new(puzzle.clone(), config.clone(), seed);
+        std::thread::Builder::new()
+            .name("subgoal search".into())
+            .spawn(move || worker(search, cmd_rx, up_tx, ctx))
+            .expect("the search thread starts");
+        Self {
+            tx,
+            rx,
+            names: puzzle.objects.iter().map(|o| o.name.clone()).collect(),
+            puzzle,
+            config,
+            seed,
+            nodes: Vec::new(),
+            proposals: Vec::new(),
+            failures: Vec::new(),
+            last_selected: None,
+            log: Vec::new(),
+            counts: Counts::default(),
+            status: Status::Running,
+            elapsed: Duration::ZERO,
+            running: false,
+            pending_steps: 0,
+        }
+    }
+
+    /// One iteration of Alg. 1.
+    pub fn step(&mut self) {
+        if self.status == Status::Running && self.tx.send(Command::Step).is_ok() {
+            self.pending_steps += 1;
+        }
+    }
+
+    /// Iterations one after another until paused or ended.
+    pub fn run(&mut self) {
+        if self.status == Status::Running && self.tx.send(Command::Run).is_ok() {
+            self.running = true;
+        }
+    }
+
+    pub fn pause(&mut self) {
+        let _ = self.tx.send(Command::Pause);
+        self.running = false;
+    }
+
+    /// Whether the worker is busy (running, or a step is on its way).
+    pub fn busy(&self) -> bool {
+        self.status == Status::Running && (self.running || self.pending_steps > 0)
+    }
+
+    /// The found plan, validated by the search.
+    pub fn plan(&self) -> Option<&Plan> {
+        match &self.status {
+            Status::Solved(p) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// Takes in what the worker reported; returns whether anything changed.
+    pub fn poll(&mut self) -> bool {
+        let mut changed = false;
+        while let Ok(u) = self.rx.try_recv() {
+            changed = true;
+            self.apply(u);
+        }
+        changed
+    }
+
+    fn apply(&mut self, u: Update) {
+        let iterated = u.counts.iterations > self.counts.iterations;
+        self.nodes.extend(u.new_nodes);
+        for (n, v) in self.nodes.iter_mut().zip(&u.visits) {
+            n.visits = *v;
+        }
+        self.proposals.resize_with(self.nodes.len(), Vec::new);
+        self.failures.resize_with(self.nodes.len(), Vec::new);
+        for e in &u.events {
+            self.log.push(e.describe(&self.names));
+            match e {
+                SearchEvent::NodeSelected { node, .. } => self.last_selected = Some(*node),
+                SearchEvent::SubgoalsProposed {
+                    node,
+                    object,
+                    raw,
+                    kept,
+                    density,
+                } => {
+                    if let Some(p) = self.proposals.get_mut(*node) {
+                        p.push(Proposal {
+                            object: *object,
+                            raw: raw.clone(),
+                            kept: kept.clone(),
+                            density: density.clone(),
+                        });
+                    }
+                }
+                SearchEvent::SubproblemFailed {
+                    from,
+                    object,
+                    z,
+                    reason,
+                } => {
+                    if let Some(f) = self.failures.get_mut(*from) {
+                        f.push(Failure {
+                            object: *object,
+                            z: *z,
+                            reason: *reason,
+                        });
+                    }
+                }
+                _ => {}
+            }
+        }
+        if self.log.len() > LOG_LINES {
+            let cut = self.log.len() - LOG_LINES;
+            self.log.drain(..cut);
+        }
+        if iterated {
+            self.pending_steps = self.pending_steps.saturating_sub(1);
+        }
+        self.counts = u.counts;
+        self.status = u.status;
+        self.elapsed = u.elapsed;
+        self.running = u.running;
+        if self.status != Status::Running {
+            self.pending_steps = 0;
+        }
+    }
+
+    /// Waits up to `timeout` for the worker to finish what was asked (tests and scripted
+    /// use); returns whether it is idle.
+    pub fn wait_idle(&mut self, timeout: Duration) -> bool {
+        let end = Instant::now() + timeout;
+        loop {
+            self.poll();
+            if !self.busy() {
+                return true;
+            }
+            if Instant::now() >= end {
+                return false;
+            }
+            std::thread::sleep(Duration::from_millis(5));
+        }
+    }
+}
+
+fn worker(
+    mut search: ForwardSearch,
+    rx: Receiver<Command>,
+    tx: Sender<Update>,
+    ctx: Option<egui::Context>,
+) {
+    let mut sent = 0;
+    let mut elapsed = Duration::ZERO;
+    let mut running = false;
+    let report = |search: &ForwardSearch,
+                  sent: &mut usize,
+                  events: Vec<SearchEvent>,
+                  elapsed: Duration,
+                  running: bool| {
+        let nodes = search.nodes();
+        let u = Update {
+            new_nodes: nodes[*sent..].to_vec(),
+            visits: nodes.iter().map(|n| n.visits).collect(),
+            events,
+            counts: search.counts(),
+            status: search.status().clone(),
+            elapsed,
+            running,
+        };
+        *sent = nodes.len();
+        let ok = tx.send(u).is_ok();
+        if let Some(c) = &ctx {
+            c.request_repaint();
+        }
+        ok
+    };
+    if !report(&search, &mut sent, Vec::new(), elapsed, running) {
+        return;
+    }
+    loop {
+        let cmd = if running {
+            match rx.try_recv() {
+                Ok(c) => Some(c),
+                Err(TryRecvError::Empty) => None,
+                Err(TryRecvError::Disconnected) => return,
+            }
+        } else {
+            match rx.recv() {
+                Ok(c) => Some(c),
+                Err(_) => return,
+            }
+        };
+        let mut step = running;
+        match cmd {
+            Some(Command::Step) => step = true,
+            Some(Command::Run) => {
+                running = true;
+                step = true;
+            }
+            Some(Command::Pause) => {
+                running = false;
+                step = false;
+            }
+            None => {}
+        }
+        if step && *search.status() == Status::Running {
+            let t0 = Instant::now();
+            let events = search.step();
+            elapsed += t0.elapsed();
+            if *search.status() != Status::Running {
+                running = false;
+            }
+            if !report(&search, &mut sent, events, elapsed, running) {
+                return;
+            }
+        } else if cmd.is_some() && !report(&search, &mut sent, Vec::new(), elapsed, running) {
+            return;
+        }
+    }
+}
+
+/// The tree of configurations in depth-first order: (node, depth) rows, children in the
+/// order they were added.
+pub fn tree_rows(nodes: &[Node]) -> Vec<(usize, usize)> {
+    let mut children = vec![Vec::new(); nodes.len()];
+    let mut roots = Vec::new();
+    for (i, n) in nodes.iter().enumerate() {
+        match &n.parent {
+            Some((p, _)) if *p < nodes.len() => children[*p].push(i),
+            _ => roots.push(i),
+        }
+    }
+    let mut out = Vec::with_capacity(nodes.len());
+    let mut stack: Vec<(usize, usize)> = roots.into_iter().rev().map(|r| (r, 0)).collect();
+    while let Some((n, d)) = stack.pop() {
+        out.push((n, d));
+        for c in children[n].iter().rev() {
+            stack.push((*c, d + 1));
+        }
+    }
+    out
+}

@@ -1,0 +1,227 @@
+//! The editor driven through its real UI with egui_kittest (no window): pointer drags and
+//! clicks on the canvas, toolbar buttons, keyboard shortcuts and dropped files.
+#![cfg(feature = "gui")]
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use egui::{Event, Key, Modifiers, PointerButton, Pos2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use subgoal::app::EditorApp;
+use subgoal::app::document::Document;
+use subgoal::app::tools::{Selection, Tool};
+use subgoal::search::{ForwardSearch, SearchConfig};
+
+/// A file dropped on the window.
+#[derive(Debug)]
+struct Dropped(PathBuf);
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.0
+    }
+
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.0).map_err(|e| e.to_string())
+    }
+}
+
+fn tmp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("subgoal-editor-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+/// A copy of one of the project's puzzles in a temporary folder, so that saves stay there.
+fn copy_puzzle(name: &str, dir: &Path) -> PathBuf {
+    let to = dir.join(name);
+    std::fs::copy(Path::new("puzzles").join(name), &to).expect("copy");
+    to
+}
+
+fn editor(path: &Path) -> Harness<'static, EditorApp> {
+    let (doc, _) = Document::open(path).expect("opens");
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 820.0))
+        .build_eframe(|cc| EditorApp::new(cc, doc, None));
+    h.run_steps(3);
+    h
+}
+
+fn screen(h: &Harness<'_, EditorApp>, p: [f64; 2]) -> Pos2 {
+    h.state().canvas.to_screen(p)
+}
+
+fn press(h: &mut Harness<'_, EditorApp>, at: Pos2, pressed: bool) {
+    h.event(Event::PointerButton {
+        pos: at,
+        button: PointerButton::Primary,
+        pressed,
+        modifiers: Modifiers::NONE,
+    });
+    h.step();
+}
+
+fn move_to(h: &mut Harness<'_, EditorApp>, at: Pos2) {
+    h.event(Event::PointerMoved(at));
+    h.step();
+}
+
+/// A primary-button drag on the canvas from `a` to `b` (world meters), in several moves.
+fn drag(h: &mut Harness<'_, EditorApp>, a: [f64; 2], b: [f64; 2]) {
+    let (sa, sb) = (screen(h, a), screen(h, b));
+    move_to(h, sa);
+    press(h, sa, true);
+    for k in 1..=4 {
+        move_to(h, sa + (sb - sa) * (k as f32 / 4.0));
+    }
+    press(h, sb, false);
+    h.run_steps(2);
+}
+
+fn click(h: &mut Harness<'_, EditorApp>, at: [f64; 2]) {
+    let s = screen(h, at);
+    move_to(h, s);
+    press(h, s, true);
+    press(h, s, false);
+    h.run_steps(2);
+}
+
+#[test]
+fn a_wall_drag_adds_one_wall_with_the_dragged_extent_and_undo_removes_it() {
+    let dir = tmp_dir("wall");
+    let path = copy_puzzle("free-cube.toml", &dir);
+    let mut h = editor(&path);
+    let before = h.state().doc.puzzle().clone();
+    h.get_by_label("Wall").click();
+    h.run_steps(2);
+    assert_eq!(h.state().tool, Tool::Wall);
+    // Grid points (snap is on, 5 cm steps).
+    drag(&mut h, [-1.0, 0.5], [-0.5, 0.8]);
+    let p = h.state().doc.puzzle().clone();
+    assert_eq!(
+        p.walls.len(),
+        before.walls.len() + 1,
+        "exactly one wall added"
+    );
+    let w = p.walls.last().expect("a wall");
+    assert!((w.shape.center[0] + 0.75).abs() < 1e-9, "{:?}", w.shape);
+    assert!((w.shape.center[1] - 0.65).abs() < 1e-9, "{:?}", w.shape);
+    assert!((w.shape.size[0] - 0.5).abs() < 1e-9, "{:?}", w.shape);
+    assert!((w.shape.size[1] - 0.3).abs() < 1e-9, "{:?}", w.shape);
+    assert!(h.state().doc.dirty());
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run_steps(2);
+    assert_eq!(h.state().doc.puzzle(), &before, "undo restores the puzzle");
+    assert!(!h.state().doc.dirty());
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z);
+    h.run_steps(2);
+    assert_eq!(
+        h.state().doc.puzzle().walls.len(),
+        before.walls.len() + 1,
+        "redo"
+    );
+}
+
+#[test]
+fn a_hum_subgoal_placed_for_the_selected_object_is_saved_to_the_file() {
+    let dir = tmp_dir("hum");
+    let path = copy_puzzle("four-blocks.toml", &dir);
+    let mut h = editor(&path);
+    let object = h.state().doc.puzzle().objects[0].clone();
+    let hums = h.state().doc.puzzle().hum_subgoals.len();
+    click(&mut h, object.shape.center);
+    assert_eq!(h.state().selection, Some(Selection::Object(0)));
+    h.key_press(Key::H);
+    h.run_steps(2);
+    assert_eq!(h.state().tool, Tool::Hum);
+    click(&mut h, [0.0, 0.25]);
+    let p = h.state().doc.puzzle().clone();
+    assert_eq!(p.hum_subgoals.len(), hums + 1);
+    let added = p.hum_subgoals.last().expect("added");
+    assert_eq!(added.object.as_deref(), Some(object.name.as_str()));
+    assert!(added.position[0].abs() < 1e-9 && (added.position[1] - 0.25).abs() < 1e-9);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    h.run_steps(2);
+    assert!(!h.state().doc.dirty(), "saved: {:?}", h.state().error);
+    let back = subgoal::puzzle::load(&path)
+        .expect("the saved file loads")
+        .puzzle;
+    assert_eq!(back.hum_subgoals, p.hum_subgoals);
+}
+
+#[test]
+fn step_runs_one_iteration_and_the_tree_lists_the_searched_configurations() {
+    let dir = tmp_dir("step");
+    let path = copy_puzzle("four-blocks.toml", &dir);
+    let mut h = editor(&path);
+    h.get_by_label("Step").click();
+    h.run_steps(2);
+    let end = Instant::now() + Duration::from_secs(120);
+    while h
+        .state()
+        .stepper
+        .as_ref()
+        .is_none_or(|s| s.busy() || s.nodes.is_empty())
+    {
+        assert!(Instant::now() < end, "the step did not finish");
+        std::thread::sleep(Duration::from_millis(10));
+        h.step();
+    }
+    h.run_steps(3);
+    let app = h.state();
+    let s = app.stepper.as_ref().expect("a search");
+    assert_eq!(s.counts.iterations, 1, "one iteration of Alg. 1");
+    // The same search, run here directly, reports the same configurations.
+    let mut direct = ForwardSearch::new(
+        app.doc.puzzle().clone(),
+        SearchConfig::preset("rnd-fpr").expect("preset"),
+        app.seed,
+    );
+    direct.step();
+    assert_eq!(direct.nodes().len(), s.nodes.len());
+    assert!(s.nodes.len() > 1, "the first expansion adds configurations");
+    for (a, b) in direct.nodes().iter().zip(&s.nodes) {
+        assert_eq!(a.state, b.state);
+        assert_eq!(a.visits, b.visits);
+    }
+    let rows: Vec<String> = s
+        .nodes
+        .iter()
+        .enumerate()
+        .map(|(n, node)| format!("x{n}  s={:.3}  v={}", node.score, node.visits))
+        .collect();
+    for r in rows {
+        assert!(
+            h.query_by_label_contains(&r).is_some(),
+            "the tree shows '{r}'"
+        );
+    }
+}
+
+#[test]
+fn dropping_a_malformed_file_shows_the_error_and_keeps_the_puzzle() {
+    let dir = tmp_dir("bad");
+    let path = copy_puzzle("free-cube.toml", &dir);
+    let mut h = editor(&path);
+    let before = h.state().doc.puzzle().clone();
+    let bad = dir.join("bad.toml");
+    std::fs::write(
+        &bad,
+        "format = 1\nname = \"x\"\n[agent]\nradius = \"big\"\n",
+    )
+    .expect("write");
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped(bad.clone())));
+    h.run_steps(3);
+    let err = h.state().error.clone().expect("an error is shown");
+    assert!(err.contains("bad.toml") && err.contains(":4"), "{err}");
+    assert!(
+        h.query_by_label_contains("cannot open").is_some(),
+        "the error is on screen"
+    );
+    assert_eq!(h.state().doc.puzzle(), &before);
+    assert_eq!(h.state().doc.path(), Some(path.as_path()));
+}

@@ -1,0 +1,180 @@
+//! The offscreen renderer on whatever adapter the machine has (in CI, Mesa's software Vulkan
+//! driver): shapes land on the right pixels, and `subgoal render` writes PNG and GIF files.
+//! Without an adapter the tests say so and skip, unless SUBGOAL_REQUIRE_GPU=1 (set by
+//! `.ci/run`), where that is a failure.
+#![cfg(feature = "gui")]
+
+use std::process::Command;
+
+use subgoal::puzzle::{Agent, GoalRegion, Object, Puzzle, RoundedBox, Wall};
+use subgoal::render::{Offscreen, View, scene};
+
+fn renderer() -> Option<Offscreen> {
+    match Offscreen::new() {
+        Ok(r) => Some(r),
+        Err(e) => {
+            let required = std::env::var("SUBGOAL_REQUIRE_GPU").is_ok_and(|v| v == "1");
+            assert!(
+                !required,
+                "no graphics adapter and SUBGOAL_REQUIRE_GPU=1: {e}"
+            );
+            eprintln!("skipped: {e}");
+            None
+        }
+    }
+}
+
+fn puzzle() -> Puzzle {
+    Puzzle {
+        name: "pixels".into(),
+        description: String::new(),
+        agent: Agent {
+            radius: 0.2,
+            start: [-1.0, -1.0],
+            limits: [-2.0, 2.0, -2.0, 2.0],
+        },
+        goal: GoalRegion {
+            center: [1.2, -1.2],
+            size: [0.5, 0.5],
+            angle: 0.0,
+        },
+        walls: vec![Wall {
+            name: "w".into(),
+            shape: RoundedBox::axis_aligned([0.0, 1.0], [3.0, 0.3], 0.05),
+            color: [0.8, 0.2, 0.1],
+        }],
+        objects: vec![Object {
+            name: "box".into(),
+            shape: RoundedBox::axis_aligned([1.0, 0.0], [0.4, 0.4], 0.02),
+            color: [0.1, 0.9, 0.3],
+            goal: true,
+        }],
+        hum_subgoals: Vec::new(),
+    }
+}
+
+fn near(px: &image::Rgba<u8>, want: [f32; 3], what: &str) {
+    for k in 0..3 {
+        let w = (want[k] * 255.0).round();
+        let got = f32::from(px.0[k]);
+        assert!(
+            (got - w).abs() <= 3.0,
+            "{what}: pixel {:?}, expected {want:?}",
+            px.0
+        );
+    }
+}
+
+#[test]
+fn walls_objects_and_the_agent_are_at_their_pixels() {
+    let Some(mut r) = renderer() else { return };
+    let p = puzzle();
+    let size = [400u32, 300u32];
+    let view = View::fit([-2.0, 2.0, -2.0, 2.0], [400.0, 300.0], 10.0);
+    let shapes = scene::puzzle(&p, None, 1.0 / view.px_per_m);
+    let img = r.render(&view, size, &shapes).expect("renders");
+    assert_eq!(img.dimensions(), (400, 300));
+    let at = |w: [f64; 2]| {
+        let s = view.to_screen(w, [400.0, 300.0]);
+        img.get_pixel(s[0] as u32, s[1] as u32)
+    };
+    near(at([0.0, 1.0]), [0.8, 0.2, 0.1], "wall center");
+    near(at([-1.3, 1.1]), [0.8, 0.2, 0.1], "wall near its end");
+    near(at([1.0, 0.0]), [0.1, 0.9, 0.3], "object center");
+    let a = scene::AGENT;
+    near(at([-1.0, -1.0]), [a[0], a[1], a[2]], "agent center");
+    let b = scene::BACKGROUND;
+    near(at([0.0, 0.0]), [b[0], b[1], b[2]], "free space");
+    near(at([0.0, 1.3]), [b[0], b[1], b[2]], "above the wall");
+    near(at([-1.0, -0.5]), [b[0], b[1], b[2]], "beside the agent");
+    let g = scene::GOAL_FILL;
+    let blend = |k: usize| g[k] * g[3] + b[k] * (1.0 - g[3]);
+    near(
+        at([1.2, -1.2]),
+        [blend(0), blend(1), blend(2)],
+        "goal region",
+    );
+    // The image is the view: the wall's left end is where the view puts it, within a pixel.
+    let s = view.to_screen([-1.5, 1.0], [400.0, 300.0]);
+    let inside = img.get_pixel(s[0] as u32 + 2, s[1] as u32);
+    let outside = img.get_pixel(s[0] as u32 - 2, s[1] as u32);
+    near(inside, [0.8, 0.2, 0.1], "just inside the wall's end");
+    near(outside, [b[0], b[1], b[2]], "just outside the wall's end");
+}
+
+#[test]
+fn render_writes_a_png_and_a_gif_of_a_plan() {
+    if renderer().is_none() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("subgoal-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let png = dir.join("free-cube.png");
+    let gif = dir.join("free-cube.gif");
+    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args([
+            "render",
+            "puzzles/free-cube.toml",
+            "--plan",
+            "tests/data/free-cube-plan.json",
+        ])
+        .arg("--png")
+        .arg(&png)
+        .args(["--size", "320x240"])
+        .output()
+        .expect("runs");
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let img = image::open(&png).expect("a PNG").to_rgba8();
+    assert_eq!(img.dimensions(), (320, 240));
+    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args([
+            "render",
+            "puzzles/free-cube.toml",
+            "--plan",
+            "tests/data/free-cube-plan.json",
+        ])
+        .arg("--gif")
+        .arg(&gif)
+        .args(["--size", "160x120", "--fps", "10"])
+        .output()
+        .expect("runs");
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    use image::AnimationDecoder;
+    let file = std::io::BufReader::new(std::fs::File::open(&gif).expect("gif"));
+    let frames = image::codecs::gif::GifDecoder::new(file)
+        .expect("a GIF")
+        .into_frames()
+        .collect_frames()
+        .expect("frames decode");
+    assert!(frames.len() > 2, "{} frames", frames.len());
+    // The first and last frames differ: the plan moves things.
+    assert_ne!(
+        frames[0].buffer().as_raw(),
+        frames[frames.len() - 1].buffer().as_raw()
+    );
+    // A plan for another puzzle is refused, and nothing is written.
+    let other = dir.join("other.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args([
+            "render",
+            "puzzles/four-blocks.toml",
+            "--plan",
+            "tests/data/free-cube-plan.json",
+        ])
+        .arg("--png")
+        .arg(&other)
+        .output()
+        .expect("runs");
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!other.exists());
+}
