@@ -192,12 +192,63 @@ fn step_runs_one_iteration_and_the_tree_lists_the_searched_configurations() {
         .enumerate()
         .map(|(n, node)| format!("x{n}  s={:.3}  v={}", node.score, node.visits))
         .collect();
-    for r in rows {
+    for r in &rows {
         assert!(
-            h.query_by_label_contains(&r).is_some(),
+            h.query_by_label_contains(r).is_some(),
             "the tree shows '{r}'"
         );
     }
+    // Clicking a configuration shows it on the canvas, where editing stops until Esc.
+    h.get_by_label_contains(&rows[1]).click();
+    h.run_steps(2);
+    assert_eq!(h.state().view_node, Some(1));
+    let walls = h.state().doc.puzzle().walls.len();
+    h.get_by_label("Wall").click();
+    h.run_steps(2);
+    drag(&mut h, [-1.0, 0.5], [-0.5, 0.8]);
+    assert_eq!(
+        h.state().doc.puzzle().walls.len(),
+        walls,
+        "no edits while viewing x1"
+    );
+    h.key_press(Key::Escape);
+    h.run_steps(2);
+    assert_eq!(h.state().view_node, None);
+}
+
+#[test]
+fn unsaved_changes_are_kept_until_the_user_discards_them() {
+    let dir = tmp_dir("unsaved");
+    let path = copy_puzzle("free-cube.toml", &dir);
+    let other = copy_puzzle("four-blocks.toml", &dir);
+    let mut h = editor(&path);
+    h.get_by_label("Wall").click();
+    h.run_steps(2);
+    drag(&mut h, [-1.0, 0.5], [-0.5, 0.8]);
+    let edited = h.state().doc.puzzle().clone();
+    assert!(h.state().doc.dirty());
+    let drop = |h: &mut Harness<'_, EditorApp>| {
+        h.input_mut()
+            .dropped_files
+            .push(std::sync::Arc::new(Dropped(other.clone())));
+        h.run_steps(3);
+    };
+    drop(&mut h);
+    assert!(h.query_by_label("Unsaved changes").is_some(), "asks first");
+    h.get_by_label("Cancel").click();
+    h.run_steps(2);
+    assert_eq!(h.state().doc.puzzle(), &edited, "cancel keeps the edit");
+    drop(&mut h);
+    h.get_by_label("Discard").click();
+    h.run_steps(2);
+    assert_eq!(
+        h.state().doc.path(),
+        Some(other.as_path()),
+        "discard opens the file"
+    );
+    // The file on disk was never touched.
+    let on_disk = subgoal::puzzle::load(&path).expect("loads").puzzle;
+    assert_ne!(on_disk, edited);
 }
 
 #[test]
