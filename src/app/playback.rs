@@ -75,3 +75,25 @@ impl Playback {
         (pose, trace)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn playback_moves_the_carried_object_and_stops_at_the_end() {
+        let p = crate::puzzle::load("puzzles/free-cube.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        let plan = Plan::load("tests/data/free-cube-plan.json".as_ref()).unwrap();
+        let mut pb = Playback::new(&p, plan);
+        let (start, _) = pb.pose();
+        assert_eq!(start.objects[0], p.objects[0].shape.center);
+        pb.advance(pb.duration() + 1.0);
+        assert!((pb.time - pb.duration()).abs() < 1e-12);
+        assert!(!pb.playing);
+        let (end, trace) = pb.pose();
+        assert!(p.goal.contains(end.objects[0]), "the cube ends in the goal");
+        assert!(trace.len() > 2);
+    }
+}

@@ -31,9 +31,10 @@ pub fn problems(p: &Puzzle) -> Vec<Problem> {
     };
     // Problems the checks below find for themselves; anything else is a field error that may
     // make the geometry meaningless, so it is reported alone.
+    // (The model's checks run in order: numbers and sizes, then the goal object, then the Hum
+    // subgoals' objects, then collisions; so past any of these three, the shapes are sound.)
     let later = first.field == "objects"
-        || first.field == "agent.start"
-        || first.field.ends_with(".center")
+        || first.message.contains("in collision")
         || (first.field.starts_with("hum[") && first.field.ends_with(".object"));
     if !later {
         out.push(Problem {
@@ -123,5 +124,17 @@ mod tests {
         );
         assert!(found.iter().any(|f| f.about == Some(Selection::Agent)));
         assert!(found.iter().any(|f| f.about == Some(Selection::Object(1))));
+    }
+
+    #[test]
+    fn a_field_error_is_reported_alone_without_touching_the_geometry() {
+        let mut p = crate::puzzle::load("puzzles/four-blocks.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        p.walls[0].shape.center[0] = f64::NAN;
+        p.objects[1].shape.size[1] = -1.0;
+        let found = problems(&p);
+        assert_eq!(found.len(), 1, "{found:?}");
+        assert!(found[0].message.starts_with("walls[0].center"), "{found:?}");
     }
 }

@@ -17,6 +17,8 @@ use crate::subproblem::SubFailure;
 
 /// Lines of the event log kept in the UI.
 pub const LOG_LINES: usize = 2000;
+/// Shortest interval between repaints the worker asks for while running.
+pub const REPAINT_EVERY: Duration = Duration::from_millis(50);
 
 enum Command {
     Step,
@@ -266,7 +268,13 @@ fn worker(
         *sent = nodes.len();
         let ok = tx.send(u).is_ok();
         if let Some(c) = &ctx {
-            c.request_repaint();
+            // While running, at most REPAINT_EVERY: drawing every iteration would take CPU
+            // from the search for frames nobody can see.
+            if running {
+                c.request_repaint_after(REPAINT_EVERY);
+            } else {
+                c.request_repaint();
+            }
         }
         ok
     };
@@ -335,4 +343,52 @@ pub fn tree_rows(nodes: &[Node]) -> Vec<(usize, usize)> {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tree_rows_are_depth_first_in_insertion_order() {
+        let p = crate::puzzle::load("puzzles/four-blocks.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        let mut s = ForwardSearch::new(p, SearchConfig::default(), 0);
+        s.step();
+        let nodes = s.nodes();
+        let rows = tree_rows(nodes);
+        assert_eq!(rows.len(), nodes.len());
+        assert_eq!(rows[0], (0, 0));
+        for w in rows.windows(2) {
+            let (n, d) = w[1];
+            let parent = nodes[n].parent.as_ref().map(|(p, _)| *p).unwrap();
+            // A row's parent is the nearest row above it one level up.
+            let above = rows
+                .iter()
+                .take_while(|r| r.0 != n)
+                .filter(|r| r.1 + 1 == d)
+                .last();
+            assert_eq!(above.map(|r| r.0), Some(parent));
+        }
+    }
+
+    #[test]
+    fn a_stepper_steps_once_per_step() {
+        let p = crate::puzzle::load("puzzles/free-cube.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        let mut st = Stepper::start(p, SearchConfig::default(), 3, None);
+        let end = Instant::now() + Duration::from_secs(30);
+        while st.nodes.is_empty() && Instant::now() < end {
+            st.poll();
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        assert_eq!(st.nodes.len(), 1, "x0 arrives first");
+        assert_eq!(st.counts.iterations, 0);
+        st.step();
+        assert!(st.wait_idle(Duration::from_secs(60)));
+        assert_eq!(st.counts.iterations, 1);
+        assert!(st.plan().is_some(), "the free cube is solved at once");
+    }
 }

@@ -177,37 +177,41 @@ pub fn set_center(p: &mut Puzzle, s: Selection, c: [f64; 2]) {
     }
 }
 
-/// Sets the extent of a box selection to the axis-aligned rectangle spanned by `a` and `b`
-/// (at least `min` meters per side); the corner radius is kept within bounds.
+/// Sets the extent of a box selection to the rectangle spanned by corners `a` and `b`, in the
+/// box's own frame (its angle is kept), at least `min` meters per side; the corner radius is
+/// kept within bounds.
 pub fn set_extent(p: &mut Puzzle, s: Selection, a: [f64; 2], b: [f64; 2], min: f64) {
-    let center = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
-    let size = [(a[0] - b[0]).abs().max(min), (a[1] - b[1]).abs().max(min)];
+    let angle = selected_box(p, s).map_or(0.0, |bx| bx.angle);
+    let (sn, cs) = angle.sin_cos();
+    let local = |q: [f64; 2]| [cs * q[0] + sn * q[1], -sn * q[0] + cs * q[1]];
+    let (la, lb) = (local(a), local(b));
+    let lc = [(la[0] + lb[0]) / 2.0, (la[1] + lb[1]) / 2.0];
+    let center = [cs * lc[0] - sn * lc[1], sn * lc[0] + cs * lc[1]];
+    let size = [
+        (la[0] - lb[0]).abs().max(min),
+        (la[1] - lb[1]).abs().max(min),
+    ];
     let fit = |r: f64| r.min(size[0].min(size[1]) / 2.0);
+    let shape = |r: f64| RoundedBox {
+        center,
+        size,
+        radius: fit(r),
+        angle,
+    };
     match s {
         Selection::Wall(i) => {
             if let Some(w) = p.walls.get_mut(i) {
-                w.shape = RoundedBox {
-                    center,
-                    size,
-                    radius: fit(w.shape.radius),
-                    angle: 0.0,
-                };
+                w.shape = shape(w.shape.radius);
             }
         }
         Selection::Object(i) => {
             if let Some(o) = p.objects.get_mut(i) {
-                o.shape = RoundedBox {
-                    center,
-                    size,
-                    radius: fit(o.shape.radius),
-                    angle: 0.0,
-                };
+                o.shape = shape(o.shape.radius);
             }
         }
         Selection::Goal => {
             p.goal.center = center;
             p.goal.size = size;
-            p.goal.angle = 0.0;
         }
         _ => {}
     }
@@ -266,6 +270,28 @@ mod tests {
         assert!(!in_box(&b, [1.9, 1.0], 0.0));
         // The rounded corner is cut off.
         assert!(!in_box(&b, [1.199, 1.999], 0.0));
+    }
+
+    #[test]
+    fn resizing_a_rotated_box_keeps_its_angle_and_fixed_corner() {
+        let mut p = crate::puzzle::load("puzzles/free-cube.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        p.walls[0].shape = RoundedBox {
+            center: [0.0, 0.0],
+            size: [1.0, 0.5],
+            radius: 0.05,
+            angle: 0.5,
+        };
+        let before = corners(&p.walls[0].shape);
+        let moved = [before[2][0] + 0.2, before[2][1] + 0.1];
+        set_extent(&mut p, Selection::Wall(0), before[0], moved, 0.01);
+        let b = p.walls[0].shape;
+        assert_eq!(b.angle, 0.5);
+        let after = corners(&b);
+        assert!(
+            (after[0][0] - before[0][0]).abs() < 1e-9 && (after[0][1] - before[0][1]).abs() < 1e-9
+        );
     }
 
     #[test]
