@@ -276,3 +276,92 @@ fn dropping_a_malformed_file_shows_the_error_and_keeps_the_puzzle() {
     assert_eq!(h.state().doc.puzzle(), &before);
     assert_eq!(h.state().doc.path(), Some(path.as_path()));
 }
+
+/// Whether the machine has a graphics adapter; without one the GPU tests skip, unless
+/// SUBGOAL_REQUIRE_GPU=1 (as in CI), where that fails.
+fn have_adapter() -> bool {
+    match subgoal::render::Offscreen::new() {
+        Ok(_) => true,
+        Err(e) => {
+            let required = std::env::var("SUBGOAL_REQUIRE_GPU").is_ok_and(|v| v == "1");
+            assert!(
+                !required,
+                "no graphics adapter and SUBGOAL_REQUIRE_GPU=1: {e}"
+            );
+            eprintln!("skipped: {e}");
+            false
+        }
+    }
+}
+
+fn near(px: &image::Rgba<u8>, want: [f32; 3], what: &str) {
+    for k in 0..3 {
+        let w = (want[k] * 255.0).round();
+        assert!(
+            (f32::from(px.0[k]) - w).abs() <= 4.0,
+            "{what}: pixel {:?}, expected {want:?}",
+            px.0
+        );
+    }
+}
+
+#[test]
+fn the_canvas_paint_callback_draws_the_scene_in_the_window() {
+    if !have_adapter() {
+        return;
+    }
+    let dir = tmp_dir("paint");
+    let path = copy_puzzle("four-blocks.toml", &dir);
+    let (doc, _) = Document::open(&path).expect("opens");
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 820.0))
+        .wgpu()
+        .build_eframe(|cc| EditorApp::new(cc, doc, None));
+    h.run_steps(3);
+    let img = h.render().expect("renders");
+    let p = h.state().doc.puzzle().clone();
+    let ppp = h.ctx.pixels_per_point();
+    let px = |w: [f64; 2]| {
+        let s = h.state().canvas.to_screen(w);
+        *img.get_pixel((s.x * ppp) as u32, (s.y * ppp) as u32)
+    };
+    let a = subgoal::render::scene::AGENT;
+    near(&px(p.agent.start), [a[0], a[1], a[2]], "agent");
+    let w = &p.walls[0];
+    let wc = w.color.map(|c| c as f32);
+    near(&px(w.shape.center), wc, "wall");
+    let o = &p.objects[0];
+    near(&px(o.shape.center), o.color.map(|c| c as f32), "object");
+}
+
+#[test]
+fn export_view_as_png_writes_the_canvas() {
+    if !have_adapter() {
+        return;
+    }
+    let dir = tmp_dir("export");
+    let path = copy_puzzle("free-cube.toml", &dir);
+    let mut h = editor(&path);
+    h.get_by_label("File").click();
+    h.run_steps(2);
+    h.get_by_label("Export view as PNG...").click();
+    h.run_steps(2);
+    h.get_by_label("Export").click();
+    h.run_steps(2);
+    let out = dir.join("free-cube.png");
+    assert!(h.state().error.is_none(), "{:?}", h.state().error);
+    let img = image::open(&out).expect("a PNG").to_rgba8();
+    let r = h.state().canvas.rect;
+    assert_eq!(
+        img.dimensions(),
+        (r.width().round() as u32, r.height().round() as u32)
+    );
+    let p = h.state().doc.puzzle().clone();
+    let s = h.state().canvas.to_screen(p.agent.start) - r.min;
+    let a = subgoal::render::scene::AGENT;
+    near(
+        img.get_pixel(s.x as u32, s.y as u32),
+        [a[0], a[1], a[2]],
+        "agent in the export",
+    );
+}

@@ -93,7 +93,7 @@ impl FileChooser {
             ui.set_width(480.0);
             ui.heading(self.purpose.title());
             ui.horizontal(|ui| {
-                if ui.button("⬆").on_hover_text("The parent folder").clicked()
+                if ui.button("Up").on_hover_text("The parent folder").clicked()
                     && let Some(p) = self.dir.parent()
                 {
                     self.dir = p.to_path_buf();
@@ -106,7 +106,7 @@ impl FileChooser {
                     let mut enter = None;
                     for (name, is_dir) in &self.entries {
                         let label = if *is_dir {
-                            format!("📁 {name}")
+                            format!("{name}/")
                         } else {
                             name.clone()
                         };
