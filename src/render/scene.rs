@@ -130,8 +130,8 @@ pub fn dots(points: &[[f64; 2]], color: Rgba, radius_px: f64, m_per_px: f64) -> 
         .collect()
 }
 
-/// The Btl paths density as square cells, from transparent blue (low) to opaque red (high);
-/// cells of density 0 are left out.
+/// The Btl paths density as square cells, from faint blue (low) to strong red (high), so that
+/// the scene stays visible under the low cells; cells of density 0 are left out.
 pub fn density(d: &DensityGrid) -> Vec<Instance> {
     let max = d.density.iter().copied().fold(0.0, f64::max);
     if max <= 0.0 {
@@ -149,7 +149,7 @@ pub fn density(d: &DensityGrid) -> Vec<Instance> {
                         f,
                         0.3 * (1.0 - f),
                         1.0 - f,
-                        0.25 + 0.5 * f,
+                        0.06 + 0.64 * f,
                     ]),
                 );
             }
