@@ -2,6 +2,8 @@
 //! clicks on the canvas, toolbar buttons, keyboard shortcuts and dropped files.
 #![cfg(feature = "gui")]
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -277,23 +279,6 @@ fn dropping_a_malformed_file_shows_the_error_and_keeps_the_puzzle() {
     assert_eq!(h.state().doc.path(), Some(path.as_path()));
 }
 
-/// Whether the machine has a graphics adapter; without one the GPU tests skip, unless
-/// SUBGOAL_REQUIRE_GPU=1 (as in CI), where that fails.
-fn have_adapter() -> bool {
-    match subgoal::render::Offscreen::new() {
-        Ok(_) => true,
-        Err(e) => {
-            let required = std::env::var("SUBGOAL_REQUIRE_GPU").is_ok_and(|v| v == "1");
-            assert!(
-                !required,
-                "no graphics adapter and SUBGOAL_REQUIRE_GPU=1: {e}"
-            );
-            eprintln!("skipped: {e}");
-            false
-        }
-    }
-}
-
 fn near(px: &image::Rgba<u8>, want: [f32; 3], what: &str) {
     for k in 0..3 {
         let w = (want[k] * 255.0).round();
@@ -307,7 +292,7 @@ fn near(px: &image::Rgba<u8>, want: [f32; 3], what: &str) {
 
 #[test]
 fn the_canvas_paint_callback_draws_the_scene_in_the_window() {
-    if !have_adapter() {
+    if common::renderer().is_none() {
         return;
     }
     let dir = tmp_dir("paint");
@@ -336,7 +321,7 @@ fn the_canvas_paint_callback_draws_the_scene_in_the_window() {
 
 #[test]
 fn export_view_as_png_writes_the_canvas() {
-    if !have_adapter() {
+    if common::renderer().is_none() {
         return;
     }
     let dir = tmp_dir("export");

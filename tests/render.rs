@@ -7,22 +7,10 @@
 use std::process::Command;
 
 use subgoal::puzzle::{Agent, GoalRegion, Object, Puzzle, RoundedBox, Wall};
-use subgoal::render::{Offscreen, View, scene};
+mod common;
 
-fn renderer() -> Option<Offscreen> {
-    match Offscreen::new() {
-        Ok(r) => Some(r),
-        Err(e) => {
-            let required = std::env::var("SUBGOAL_REQUIRE_GPU").is_ok_and(|v| v == "1");
-            assert!(
-                !required,
-                "no graphics adapter and SUBGOAL_REQUIRE_GPU=1: {e}"
-            );
-            eprintln!("skipped: {e}");
-            None
-        }
-    }
-}
+use common::renderer;
+use subgoal::render::{View, scene};
 
 fn puzzle() -> Puzzle {
     Puzzle {
@@ -102,6 +90,21 @@ fn walls_objects_and_the_agent_are_at_their_pixels() {
     near(outside, [b[0], b[1], b[2]], "just outside the wall's end");
 }
 
+/// Runs `subgoal render PUZZLE --plan PLAN` with more arguments; asserts the exit code.
+fn render(puzzle: &str, plan: &str, more: &[&std::ffi::OsStr], code: i32) {
+    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args(["render", puzzle, "--plan", plan])
+        .args(more)
+        .output()
+        .expect("runs");
+    assert_eq!(
+        o.status.code(),
+        Some(code),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
 #[test]
 fn render_writes_a_png_and_a_gif_of_a_plan() {
     if renderer().is_none() {
@@ -109,46 +112,30 @@ fn render_writes_a_png_and_a_gif_of_a_plan() {
     }
     let dir = std::env::temp_dir().join(format!("subgoal-render-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
-    let png = dir.join("free-cube.png");
-    let gif = dir.join("free-cube.gif");
-    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
-        .args([
-            "render",
-            "puzzles/free-cube.toml",
-            "--plan",
-            "tests/data/free-cube-plan.json",
-        ])
-        .arg("--png")
-        .arg(&png)
-        .args(["--size", "320x240"])
-        .output()
-        .expect("runs");
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
+    let (png, gif, other) = (
+        dir.join("free-cube.png"),
+        dir.join("free-cube.gif"),
+        dir.join("other.png"),
+    );
+    let os = std::ffi::OsStr::new;
+    let (cube, plan) = ("puzzles/free-cube.toml", "tests/data/free-cube-plan.json");
+    render(
+        cube,
+        plan,
+        &[os("--png"), png.as_os_str(), os("--size"), os("320x240")],
+        0,
     );
     let img = image::open(&png).expect("a PNG").to_rgba8();
     assert_eq!(img.dimensions(), (320, 240));
-    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
-        .args([
-            "render",
-            "puzzles/free-cube.toml",
-            "--plan",
-            "tests/data/free-cube-plan.json",
-        ])
-        .arg("--gif")
-        .arg(&gif)
-        .args(["--size", "160x120", "--fps", "10"])
-        .output()
-        .expect("runs");
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let gif_args = [
+        os("--gif"),
+        gif.as_os_str(),
+        os("--size"),
+        os("160x120"),
+        os("--fps"),
+        os("10"),
+    ];
+    render(cube, plan, &gif_args, 0);
     use image::AnimationDecoder;
     let file = std::io::BufReader::new(std::fs::File::open(&gif).expect("gif"));
     let frames = image::codecs::gif::GifDecoder::new(file)
@@ -163,18 +150,11 @@ fn render_writes_a_png_and_a_gif_of_a_plan() {
         frames[frames.len() - 1].buffer().as_raw()
     );
     // A plan for another puzzle is refused, and nothing is written.
-    let other = dir.join("other.png");
-    let o = Command::new(env!("CARGO_BIN_EXE_subgoal"))
-        .args([
-            "render",
-            "puzzles/four-blocks.toml",
-            "--plan",
-            "tests/data/free-cube-plan.json",
-        ])
-        .arg("--png")
-        .arg(&other)
-        .output()
-        .expect("runs");
-    assert_eq!(o.status.code(), Some(1));
+    render(
+        "puzzles/four-blocks.toml",
+        plan,
+        &[os("--png"), other.as_os_str()],
+        1,
+    );
     assert!(!other.exists());
 }

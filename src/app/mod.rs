@@ -208,13 +208,7 @@ impl EditorApp {
     pub fn open_now(&mut self, path: &Path) {
         match Document::open(path) {
             Ok((doc, warnings)) => {
-                self.doc = doc;
-                self.problems_rev = None;
-                self.selection = None;
-                self.stepper = None;
-                self.view_node = None;
-                self.playback = None;
-                self.canvas.fit_pending = true;
+                self.replace_doc(doc);
                 self.recent.add(path);
                 self.error = None;
                 self.notice = Some(if warnings.is_empty() {
@@ -237,7 +231,12 @@ impl EditorApp {
     }
 
     fn new_now(&mut self) {
-        self.doc = Document::new(blank_puzzle(), None);
+        self.replace_doc(Document::new(blank_puzzle(), None));
+    }
+
+    /// Puts `doc` in place of the document, with a fresh view and no search.
+    fn replace_doc(&mut self, doc: Document) {
+        self.doc = doc;
         self.problems_rev = None;
         self.selection = None;
         self.stepper = None;

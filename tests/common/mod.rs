@@ -72,3 +72,25 @@ pub fn own(name: &str) -> PathBuf {
         .join("puzzles")
         .join(format!("{name}.toml"))
 }
+
+/// When set to 1, a machine without a graphics adapter fails the GPU tests instead of skipping
+/// them (CI installs Mesa's software Vulkan driver).
+pub const REQUIRE_GPU_ENV: &str = "SUBGOAL_REQUIRE_GPU";
+
+/// An offscreen renderer on this machine's adapter; `None` (after saying so) when there is none
+/// and that is allowed.
+#[cfg(feature = "gui")]
+pub fn renderer() -> Option<subgoal::render::Offscreen> {
+    match subgoal::render::Offscreen::new() {
+        Ok(r) => Some(r),
+        Err(e) => {
+            let required = std::env::var(REQUIRE_GPU_ENV).is_ok_and(|v| v == "1");
+            assert!(
+                !required,
+                "no graphics adapter and {REQUIRE_GPU_ENV}=1: {e}"
+            );
+            eprintln!("skipping: {e}");
+            None
+        }
+    }
+}
