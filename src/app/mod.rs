@@ -67,6 +67,8 @@ pub struct EditorApp {
     pub preset: String,
     pub config: SearchConfig,
     pub seed: u64,
+    /// Search time one Run may use before it pauses, seconds.
+    pub run_budget: f64,
     pub stepper: Option<Stepper>,
     /// The search configuration shown on the canvas.
     pub view_node: Option<usize>,
@@ -179,6 +181,7 @@ impl EditorApp {
             preset,
             config,
             seed: 0,
+            run_budget: 300.0,
             stepper: None,
             view_node: None,
             playback: None,
@@ -331,12 +334,14 @@ impl EditorApp {
         }
     }
 
+    /// Iterations one after another, for at most [`Self::run_budget`] seconds of search.
     pub fn run_search(&mut self) {
         if !self.search_current() {
             self.reset_search();
         }
+        let budget = std::time::Duration::from_secs_f64(self.run_budget.max(0.0));
         if let Some(s) = &mut self.stepper {
-            s.run();
+            s.run(budget);
         }
     }
 

@@ -385,6 +385,15 @@ fn search_settings(app: &mut EditorApp, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
         let l = ui.label("Seed");
         ui.add(DragValue::new(&mut app.seed)).labelled_by(l.id);
+        let l = ui.label("Run budget");
+        ui.add(
+            DragValue::new(&mut app.run_budget)
+                .range(1.0..=86_400.0)
+                .speed(1.0)
+                .suffix(" s"),
+        )
+        .labelled_by(l.id)
+        .on_hover_text("search time one Run may use before it pauses");
     });
     if (app.preset.clone(), app.config.clone(), app.seed) != before
         && app

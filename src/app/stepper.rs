@@ -22,7 +22,8 @@ pub const REPAINT_EVERY: Duration = Duration::from_millis(50);
 
 enum Command {
     Step,
-    Run,
+    /// Run for at most this much more search time, then pause.
+    Run(Duration),
     Pause,
 }
 
@@ -38,6 +39,8 @@ struct Update {
     /// Time spent in the search, excluding waits for commands.
     elapsed: Duration,
     running: bool,
+    /// Commands the worker has taken in so far.
+    acked: u64,
 }
 
 /// Subgoal candidates proposed while expanding a configuration.
@@ -78,10 +81,12 @@ pub struct Stepper {
     pub counts: Counts,
     pub status: Status,
     pub elapsed: Duration,
-    /// Whether the worker is running freely (Run) rather than waiting for a Step.
+    /// Whether the worker is running freely (Run) rather than waiting for a Step, as far as
+    /// the UI knows (set at once by [`Stepper::run`] and [`Stepper::pause`]).
     pub running: bool,
-    /// Whether a Step was sent and not yet answered.
-    pub pending_steps: usize,
+    /// Commands sent to the worker, and those it has reported on.
+    sent: u64,
+    acked: u64,
     names: Vec<String>,
 }
 
@@ -117,32 +122,36 @@ impl Stepper {
             status: Status::Running,
             elapsed: Duration::ZERO,
             running: false,
-            pending_steps: 0,
+            sent: 0,
+            acked: 0,
         }
     }
 
     /// One iteration of Alg. 1.
     pub fn step(&mut self) {
         if self.status == Status::Running && self.tx.send(Command::Step).is_ok() {
-            self.pending_steps += 1;
+            self.sent += 1;
         }
     }
 
-    /// Iterations one after another until paused or ended.
-    pub fn run(&mut self) {
-        if self.status == Status::Running && self.tx.send(Command::Run).is_ok() {
+    /// Iterations one after another until paused, ended, or `budget` more search time is used.
+    pub fn run(&mut self, budget: Duration) {
+        if self.status == Status::Running && self.tx.send(Command::Run(budget)).is_ok() {
+            self.sent += 1;
             self.running = true;
         }
     }
 
     pub fn pause(&mut self) {
-        let _ = self.tx.send(Command::Pause);
+        if self.tx.send(Command::Pause).is_ok() {
+            self.sent += 1;
+        }
         self.running = false;
     }
 
-    /// Whether the worker is busy (running, or a step is on its way).
+    /// Whether the worker is busy: running, or with commands not yet reported on.
     pub fn busy(&self) -> bool {
-        self.status == Status::Running && (self.running || self.pending_steps > 0)
+        self.status == Status::Running && (self.running || self.acked < self.sent)
     }
 
     /// The found plan, validated by the search.
@@ -164,7 +173,6 @@ impl Stepper {
     }
 
     fn apply(&mut self, u: Update) {
-        let iterated = u.counts.iterations > self.counts.iterations;
         self.nodes.extend(u.new_nodes);
         for (n, v) in self.nodes.iter_mut().zip(&u.visits) {
             n.visits = *v;
@@ -212,15 +220,13 @@ impl Stepper {
             let cut = self.log.len() - LOG_LINES;
             self.log.drain(..cut);
         }
-        if iterated {
-            self.pending_steps = self.pending_steps.saturating_sub(1);
-        }
         self.counts = u.counts;
         self.status = u.status;
         self.elapsed = u.elapsed;
-        self.running = u.running;
-        if self.status != Status::Running {
-            self.pending_steps = 0;
+        self.acked = u.acked;
+        // An update sent before the worker saw the latest command says nothing of it.
+        if self.acked == self.sent {
+            self.running = u.running;
         }
     }
 
@@ -250,11 +256,15 @@ fn worker(
     let mut sent = 0;
     let mut elapsed = Duration::ZERO;
     let mut running = false;
+    // The search time at which the current Run pauses.
+    let mut until = Duration::MAX;
+    let mut acked = 0u64;
     let report = |search: &ForwardSearch,
                   sent: &mut usize,
                   events: Vec<SearchEvent>,
                   elapsed: Duration,
-                  running: bool| {
+                  running: bool,
+                  acked: u64| {
         let nodes = search.nodes();
         let u = Update {
             new_nodes: nodes[*sent..].to_vec(),
@@ -264,6 +274,7 @@ fn worker(
             status: search.status().clone(),
             elapsed,
             running,
+            acked,
         };
         *sent = nodes.len();
         let ok = tx.send(u).is_ok();
@@ -278,7 +289,7 @@ fn worker(
         }
         ok
     };
-    if !report(&search, &mut sent, Vec::new(), elapsed, running) {
+    if !report(&search, &mut sent, Vec::new(), elapsed, running, acked) {
         return;
     }
     loop {
@@ -295,11 +306,15 @@ fn worker(
             }
         };
         let mut step = running;
+        if cmd.is_some() {
+            acked += 1;
+        }
         match cmd {
             Some(Command::Step) => step = true,
-            Some(Command::Run) => {
+            Some(Command::Run(budget)) => {
                 running = true;
                 step = true;
+                until = elapsed.saturating_add(budget);
             }
             Some(Command::Pause) => {
                 running = false;
@@ -311,13 +326,14 @@ fn worker(
             let t0 = Instant::now();
             let events = search.step();
             elapsed += t0.elapsed();
-            if *search.status() != Status::Running {
+            if *search.status() != Status::Running || elapsed >= until {
                 running = false;
             }
-            if !report(&search, &mut sent, events, elapsed, running) {
+            if !report(&search, &mut sent, events, elapsed, running, acked) {
                 return;
             }
-        } else if cmd.is_some() && !report(&search, &mut sent, Vec::new(), elapsed, running) {
+        } else if cmd.is_some() && !report(&search, &mut sent, Vec::new(), elapsed, running, acked)
+        {
             return;
         }
     }
@@ -378,7 +394,7 @@ mod tests {
         let p = crate::puzzle::load("puzzles/free-cube.toml".as_ref())
             .unwrap()
             .puzzle;
-        let mut st = Stepper::start(p, SearchConfig::default(), 3, None);
+        let mut st = Stepper::start(p.clone(), SearchConfig::default(), 3, None);
         let end = Instant::now() + Duration::from_secs(30);
         while st.nodes.is_empty() && Instant::now() < end {
             st.poll();
@@ -390,5 +406,17 @@ mod tests {
         assert!(st.wait_idle(Duration::from_secs(60)));
         assert_eq!(st.counts.iterations, 1);
         assert!(st.plan().is_some(), "the free cube is solved at once");
+    }
+
+    #[test]
+    fn a_run_pauses_when_its_budget_is_used() {
+        let p = crate::puzzle::load("puzzles/four-blocks.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        let mut st = Stepper::start(p, SearchConfig::default(), 0, None);
+        st.run(Duration::ZERO);
+        assert!(st.wait_idle(Duration::from_secs(60)));
+        assert!(!st.running);
+        assert_eq!(st.counts.iterations, 1, "a zero budget runs one iteration");
     }
 }
