@@ -5,30 +5,37 @@
 //! - [`tools`] and [`canvas`]: the editing tools and their pointer gestures;
 //! - [`problems`]: live validation;
 //! - [`stepper`]: the forward search on a worker thread, stepped from the UI;
-//! - [`files`]: the file chooser and recent files; [`panels`]: the side panels.
+//! - [`files`]: the file chooser and recent files;
+//! - `panels` and `search_panel`: the panels around the canvas; `compose`: what the canvas
+//!   shows; `dialogs`: the modal dialogs; `playback`: a plan played back; `stats`: frame
+//!   timing.
 
 pub mod canvas;
+mod compose;
+mod dialogs;
 pub mod document;
 pub mod files;
 mod panels;
 mod playback;
 pub mod problems;
+mod search_panel;
+mod stats;
 pub mod stepper;
 pub mod tools;
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use canvas::Canvas;
 use document::Document;
 use files::{FileChooser, Purpose, Recent};
 use playback::Playback;
 use problems::Problem;
+use stats::FrameStats;
 use stepper::Stepper;
 use tools::{Selection, Tool};
 
 use crate::puzzle::{Agent, GoalRegion, Puzzle, RoundedBox, WALL_COLOR, Wall};
-use crate::render::{Instance, ShapeRenderer, scene};
+use crate::render::ShapeRenderer;
 use crate::search::SearchConfig;
 
 /// Text to write at world points (meters).
@@ -40,19 +47,6 @@ enum Pending {
     Open(PathBuf),
     New,
     Close,
-}
-
-/// Frame timing, for the status bar (and stderr with `SUBGOAL_FRAME_STATS=1`).
-#[derive(Debug, Clone)]
-struct FrameStats {
-    last: Option<Instant>,
-    since: Instant,
-    frames: u32,
-    interval_sum: f64,
-    cpu_sum: f64,
-    /// Mean interval between frames and mean CPU time per frame of the last period, ms.
-    shown: (f64, f64),
-    print: bool,
 }
 
 /// The editor application.
@@ -194,15 +188,7 @@ impl EditorApp {
             notice: None,
             title: String::new(),
             ctx: Some(cc.egui_ctx.clone()),
-            stats: FrameStats {
-                last: None,
-                since: Instant::now(),
-                frames: 0,
-                interval_sum: 0.0,
-                cpu_sum: 0.0,
-                shown: (0.0, 0.0),
-                print: std::env::var_os("SUBGOAL_FRAME_STATS").is_some(),
-            },
+            stats: FrameStats::new(),
         }
     }
 
@@ -485,110 +471,6 @@ impl EditorApp {
             Err(e) => self.error = Some(format!("cannot export: {e}")),
         }
     }
-
-    /// The shapes the canvas draws now, whether editing is possible, and the text labels.
-    fn scene_shapes(&self) -> (Vec<Instance>, bool, Labels) {
-        let p = self.doc.puzzle();
-        let m = 1.0 / self.canvas.view.px_per_m;
-        let mut labels: Labels = p
-            .hum_subgoals
-            .iter()
-            .enumerate()
-            .map(|(i, h)| (h.position, format!("{}", i + 1)))
-            .collect();
-        if let Some(pb) = self.playback.as_ref().filter(|pb| pb.active) {
-            let (pose, trace) = pb.pose();
-            let mut s = scene::puzzle(p, Some(&pose), m);
-            s.splice(1..1, scene::path(&trace, scene::PLAN_PATH, 3.0, m));
-            return (s, false, labels);
-        }
-        let stepper = self.stepper.as_ref().filter(|_| self.search_current());
-        let Some(st) = stepper else {
-            return (scene::puzzle(p, None, m), true, labels);
-        };
-        let shown = self.view_node.filter(|n| *n < st.nodes.len());
-        let focus = shown.or(st.last_selected).filter(|n| *n < st.nodes.len());
-        let mut under = Vec::new();
-        let mut over = Vec::new();
-        if let Some(n) = focus {
-            for pr in &st.proposals[n] {
-                if self.overlays.density
-                    && let Some(d) = &pr.density
-                {
-                    under.extend(scene::density(d));
-                }
-                let pts =
-                    |v: &[crate::geometry::Vec2]| v.iter().map(|z| [z.x, z.y]).collect::<Vec<_>>();
-                if self.overlays.raw {
-                    over.extend(scene::dots(&pts(&pr.raw), scene::RAW_CANDIDATE, 2.5, m));
-                }
-                if self.overlays.kept {
-                    over.extend(scene::dots(&pts(&pr.kept), scene::KEPT_CANDIDATE, 4.0, m));
-                }
-            }
-            if self.overlays.failed {
-                let f: Vec<[f64; 2]> = st.failures[n].iter().map(|f| [f.z.x, f.z.y]).collect();
-                over.extend(scene::dots(&f, scene::FAILED, 3.5, m));
-            }
-        }
-        if self.overlays.edges {
-            for node in &st.nodes {
-                if let Some((_, step)) = &node.parent {
-                    let c: Vec<[f64; 2]> = step.carry.iter().map(|v| [v.x, v.y]).collect();
-                    under.extend(scene::path(&c, scene::TREE_EDGE, 1.5, m));
-                }
-            }
-            // The way to the configuration shown, bold.
-            let mut at = focus;
-            while let Some(n) = at {
-                match &st.nodes[n].parent {
-                    Some((parent, step)) => {
-                        let a: Vec<[f64; 2]> = step.approach.iter().map(|v| [v.x, v.y]).collect();
-                        let c: Vec<[f64; 2]> = step.carry.iter().map(|v| [v.x, v.y]).collect();
-                        over.extend(scene::path(&a, scene::APPROACH_PATH, 2.0, m));
-                        over.extend(scene::path(&c, scene::CARRY_PATH, 3.0, m));
-                        at = Some(*parent);
-                    }
-                    None => at = None,
-                }
-            }
-        }
-        let pose = shown.map(|n| scene::Pose::of_state(&st.nodes[n].state));
-        let mut s = scene::puzzle(p, pose.as_ref(), m);
-        // Density and edges above the goal region, below the walls.
-        s.splice(1..1, under);
-        s.extend(over);
-        if let Some(n) = shown {
-            let a = st.nodes[n].state.agent;
-            labels.push(([a.x, a.y], format!("x{n}")));
-        }
-        (s, shown.is_none(), labels)
-    }
-
-    fn frame_stats(&mut self, frame: &eframe::Frame) {
-        let now = Instant::now();
-        if let Some(last) = self.stats.last {
-            self.stats.interval_sum += (now - last).as_secs_f64() * 1e3;
-            self.stats.cpu_sum += f64::from(frame.info().cpu_usage.unwrap_or(0.0)) * 1e3;
-            self.stats.frames += 1;
-        }
-        self.stats.last = Some(now);
-        if (now - self.stats.since).as_secs_f64() >= 2.0 && self.stats.frames > 0 {
-            let n = f64::from(self.stats.frames);
-            self.stats.shown = (self.stats.interval_sum / n, self.stats.cpu_sum / n);
-            if self.stats.print {
-                let nodes = self.stepper.as_ref().map_or(0, |s| s.nodes.len());
-                eprintln!(
-                    "frames {}: interval {:.1} ms, cpu {:.2} ms, {} configurations",
-                    self.stats.frames, self.stats.shown.0, self.stats.shown.1, nodes
-                );
-            }
-            self.stats.frames = 0;
-            self.stats.interval_sum = 0.0;
-            self.stats.cpu_sum = 0.0;
-            self.stats.since = now;
-        }
-    }
 }
 
 impl eframe::App for EditorApp {
@@ -614,7 +496,7 @@ impl eframe::App for EditorApp {
         panels::menu_bar(self, ui);
         panels::status_bar(self, ui);
         panels::right_panel(self, ui);
-        panels::left_panel(self, ui);
+        search_panel::left_panel(self, ui);
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
@@ -636,86 +518,5 @@ impl eframe::App for EditorApp {
             ctx.request_repaint();
         }
         self.dialogs(&ctx);
-    }
-}
-
-impl EditorApp {
-    fn dialogs(&mut self, ctx: &egui::Context) {
-        if let Some(ch) = &mut self.chooser
-            && let Some(choice) = ch.show(ctx)
-        {
-            let purpose = ch.purpose;
-            self.chooser = None;
-            if let Some(path) = choice {
-                match purpose {
-                    Purpose::Open => self.request_open(path),
-                    Purpose::SaveAs => self.save_as(&path),
-                    Purpose::ExportPng => self.export_png(&path),
-                    Purpose::OpenPlan => self.open_plan(&path),
-                }
-            }
-        }
-        if let Some(pending) = self.pending.clone() {
-            let mut answer = None;
-            egui::Modal::new(egui::Id::unique("subgoal unsaved")).show(ctx, |ui| {
-                ui.heading("Unsaved changes");
-                ui.label(format!(
-                    "{} has changes that are not saved.",
-                    self.doc.puzzle().name
-                ));
-                ui.horizontal(|ui| {
-                    if ui.button("Save").clicked() {
-                        answer = Some(0);
-                    }
-                    if ui.button("Discard").clicked() {
-                        answer = Some(1);
-                    }
-                    if ui.button("Cancel").clicked() {
-                        answer = Some(2);
-                    }
-                });
-            });
-            match answer {
-                Some(0) => {
-                    self.pending = None;
-                    if self.save() {
-                        self.resume(ctx, pending);
-                    }
-                }
-                Some(1) => {
-                    self.pending = None;
-                    self.resume(ctx, pending);
-                }
-                Some(_) => self.pending = None,
-                None => {}
-            }
-        }
-        if let Some(e) = self.error.clone() {
-            let mut close = false;
-            egui::Window::new("Error")
-                .collapsible(false)
-                .resizable(false)
-                .anchor(egui::Align2::CENTER_TOP, [0.0, 60.0])
-                .show(ctx, |ui| {
-                    ui.label(egui::RichText::new(e).color(egui::Color32::from_rgb(180, 20, 20)));
-                    if ui.button("OK").clicked() {
-                        close = true;
-                    }
-                });
-            if close {
-                self.error = None;
-            }
-        }
-    }
-
-    fn resume(&mut self, ctx: &egui::Context, pending: Pending) {
-        match pending {
-            Pending::Open(p) => self.open_now(&p),
-            Pending::New => self.new_now(),
-            Pending::Close => {
-                self.allow_close = true;
-                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-            }
-        }
     }
 }

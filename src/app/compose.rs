@@ -1,0 +1,86 @@
+//! What the canvas shows: the puzzle under edit; or a search configuration with its overlays
+//! (candidates, density, failed subproblems, tree edges); or the plan being played back.
+
+use super::{EditorApp, Labels};
+use crate::render::{Instance, scene};
+
+impl EditorApp {
+    /// The shapes the canvas draws now, whether editing is possible, and the text labels.
+    pub(super) fn scene_shapes(&self) -> (Vec<Instance>, bool, Labels) {
+        let p = self.doc.puzzle();
+        let m = 1.0 / self.canvas.view.px_per_m;
+        let mut labels: Labels = p
+            .hum_subgoals
+            .iter()
+            .enumerate()
+            .map(|(i, h)| (h.position, format!("{}", i + 1)))
+            .collect();
+        if let Some(pb) = self.playback.as_ref().filter(|pb| pb.active) {
+            let (pose, trace) = pb.pose();
+            let mut s = scene::puzzle(p, Some(&pose), m);
+            s.splice(1..1, scene::path(&trace, scene::PLAN_PATH, 3.0, m));
+            return (s, false, labels);
+        }
+        let stepper = self.stepper.as_ref().filter(|_| self.search_current());
+        let Some(st) = stepper else {
+            return (scene::puzzle(p, None, m), true, labels);
+        };
+        let shown = self.view_node.filter(|n| *n < st.nodes.len());
+        let focus = shown.or(st.last_selected).filter(|n| *n < st.nodes.len());
+        let mut under = Vec::new();
+        let mut over = Vec::new();
+        if let Some(n) = focus {
+            for pr in &st.proposals[n] {
+                if self.overlays.density
+                    && let Some(d) = &pr.density
+                {
+                    under.extend(scene::density(d));
+                }
+                let pts =
+                    |v: &[crate::geometry::Vec2]| v.iter().map(|z| [z.x, z.y]).collect::<Vec<_>>();
+                if self.overlays.raw {
+                    over.extend(scene::dots(&pts(&pr.raw), scene::RAW_CANDIDATE, 2.5, m));
+                }
+                if self.overlays.kept {
+                    over.extend(scene::dots(&pts(&pr.kept), scene::KEPT_CANDIDATE, 4.0, m));
+                }
+            }
+            if self.overlays.failed {
+                let f: Vec<[f64; 2]> = st.failures[n].iter().map(|f| [f.z.x, f.z.y]).collect();
+                over.extend(scene::dots(&f, scene::FAILED, 3.5, m));
+            }
+        }
+        if self.overlays.edges {
+            for node in &st.nodes {
+                if let Some((_, step)) = &node.parent {
+                    let c: Vec<[f64; 2]> = step.carry.iter().map(|v| [v.x, v.y]).collect();
+                    under.extend(scene::path(&c, scene::TREE_EDGE, 1.5, m));
+                }
+            }
+            // The way to the configuration shown, bold.
+            let mut at = focus;
+            while let Some(n) = at {
+                match &st.nodes[n].parent {
+                    Some((parent, step)) => {
+                        let a: Vec<[f64; 2]> = step.approach.iter().map(|v| [v.x, v.y]).collect();
+                        let c: Vec<[f64; 2]> = step.carry.iter().map(|v| [v.x, v.y]).collect();
+                        over.extend(scene::path(&a, scene::APPROACH_PATH, 2.0, m));
+                        over.extend(scene::path(&c, scene::CARRY_PATH, 3.0, m));
+                        at = Some(*parent);
+                    }
+                    None => at = None,
+                }
+            }
+        }
+        let pose = shown.map(|n| scene::Pose::of_state(&st.nodes[n].state));
+        let mut s = scene::puzzle(p, pose.as_ref(), m);
+        // Density and edges above the goal region, below the walls.
+        s.splice(1..1, under);
+        s.extend(over);
+        if let Some(n) = shown {
+            let a = st.nodes[n].state.agent;
+            labels.push(([a.x, a.y], format!("x{n}")));
+        }
+        (s, shown.is_none(), labels)
+    }
+}
