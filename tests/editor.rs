@@ -350,3 +350,68 @@ fn export_view_as_png_writes_the_canvas() {
         "agent in the export",
     );
 }
+
+#[test]
+fn random_gestures_never_panic_and_undo_all_the_way_restores_the_puzzle() {
+    for seed in [7, 11, 23, 42] {
+        random_session(seed);
+    }
+}
+
+/// 120 random tool choices, drags, clicks and keys (seeded), then undo until there is nothing
+/// left to undo.
+fn random_session(seed: u64) {
+    use rand::{Rng, SeedableRng};
+    let dir = tmp_dir(&format!("random-{seed}"));
+    let path = copy_puzzle("four-blocks.toml", &dir);
+    let mut h = editor(&path);
+    let original = h.state().doc.puzzle().clone();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let keys = [Key::Delete, Key::Escape, Key::Backspace];
+    for _ in 0..120 {
+        let at = |rng: &mut rand_chacha::ChaCha8Rng| {
+            [rng.random_range(-2.2..2.2), rng.random_range(-2.2..2.2)]
+        };
+        match rng.random_range(0..10) {
+            0..=1 => {
+                let t = Tool::ALL[rng.random_range(0..Tool::ALL.len())];
+                h.key_press(t.key());
+                h.run_steps(1);
+            }
+            2..=5 => {
+                let (a, b) = (at(&mut rng), at(&mut rng));
+                drag(&mut h, a, b);
+            }
+            6..=7 => {
+                let a = at(&mut rng);
+                click(&mut h, a);
+            }
+            8 => {
+                h.key_press(keys[rng.random_range(0..keys.len())]);
+                h.run_steps(1);
+            }
+            _ => {
+                let m = if rng.random_bool(0.5) {
+                    Modifiers::COMMAND
+                } else {
+                    Modifiers::COMMAND | Modifiers::SHIFT
+                };
+                h.key_press_modifiers(m, Key::Z);
+                h.run_steps(1);
+            }
+        }
+    }
+    let mut steps = 0;
+    while h.state().doc.can_undo() {
+        h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+        h.run_steps(1);
+        steps += 1;
+    }
+    assert!(steps >= 3, "seed {seed}: only {steps} undo steps");
+    assert_eq!(
+        h.state().doc.puzzle(),
+        &original,
+        "seed {seed}: every change was undone"
+    );
+    assert!(!h.state().doc.dirty());
+}
