@@ -17,9 +17,8 @@ impl EditorApp {
             .collect();
         if let Some(pb) = self.playback.as_ref().filter(|pb| pb.active) {
             let (pose, trace) = pb.pose();
-            let mut s = scene::puzzle(p, Some(&pose), m);
-            s.splice(1..1, scene::path(&trace, scene::PLAN_PATH, 3.0, m));
-            return (s, false, labels);
+            let path = scene::path(&trace, scene::PLAN_PATH, 3.0, m);
+            return (scene::puzzle_over(p, Some(&pose), m, path), false, labels);
         }
         let stepper = self.stepper.as_ref().filter(|_| self.search_current());
         let Some(st) = stepper else {
@@ -36,8 +35,7 @@ impl EditorApp {
                 {
                     under.extend(scene::density(d));
                 }
-                let pts =
-                    |v: &[crate::geometry::Vec2]| v.iter().map(|z| [z.x, z.y]).collect::<Vec<_>>();
+                let pts = scene::points;
                 if self.overlays.raw {
                     over.extend(scene::dots(&pts(&pr.raw), scene::RAW_CANDIDATE, 2.5, m));
                 }
@@ -53,7 +51,7 @@ impl EditorApp {
         if self.overlays.edges {
             for node in &st.nodes {
                 if let Some((_, step)) = &node.parent {
-                    let c: Vec<[f64; 2]> = step.carry.iter().map(|v| [v.x, v.y]).collect();
+                    let c = scene::points(&step.carry);
                     under.extend(scene::path(&c, scene::TREE_EDGE, 1.5, m));
                 }
             }
@@ -62,8 +60,8 @@ impl EditorApp {
             while let Some(n) = at {
                 match &st.nodes[n].parent {
                     Some((parent, step)) => {
-                        let a: Vec<[f64; 2]> = step.approach.iter().map(|v| [v.x, v.y]).collect();
-                        let c: Vec<[f64; 2]> = step.carry.iter().map(|v| [v.x, v.y]).collect();
+                        let a = scene::points(&step.approach);
+                        let c = scene::points(&step.carry);
                         over.extend(scene::path(&a, scene::APPROACH_PATH, 2.0, m));
                         over.extend(scene::path(&c, scene::CARRY_PATH, 3.0, m));
                         at = Some(*parent);
@@ -73,9 +71,7 @@ impl EditorApp {
             }
         }
         let pose = shown.map(|n| scene::Pose::of_state(&st.nodes[n].state));
-        let mut s = scene::puzzle(p, pose.as_ref(), m);
-        // Density and edges above the goal region, below the walls.
-        s.splice(1..1, under);
+        let mut s = scene::puzzle_over(p, pose.as_ref(), m, under);
         s.extend(over);
         if let Some(n) = shown {
             let a = st.nodes[n].state.agent;

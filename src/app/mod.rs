@@ -219,6 +219,15 @@ impl EditorApp {
         }
     }
 
+    /// Starts a new puzzle, asking first when there are unsaved changes.
+    pub fn request_new(&mut self) {
+        if self.doc.dirty() {
+            self.pending = Some(Pending::New);
+        } else {
+            self.new_now();
+        }
+    }
+
     fn new_now(&mut self) {
         self.replace_doc(Document::new(blank_puzzle(), None));
     }
@@ -369,11 +378,7 @@ impl EditorApp {
             self.choose(Purpose::Open);
         }
         if new {
-            if self.doc.dirty() {
-                self.pending = Some(Pending::New);
-            } else {
-                self.new_now();
-            }
+            self.request_new();
         }
         if ctx.egui_wants_keyboard_input() {
             return;

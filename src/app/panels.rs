@@ -5,18 +5,14 @@ use egui::{DragValue, RichText};
 
 use super::files::Purpose;
 use super::tools::{Selection, Tool};
-use super::{EditorApp, Pending};
+use super::EditorApp;
 
 pub(super) fn menu_bar(app: &mut EditorApp, ui: &mut egui::Ui) {
     egui::Panel::top("subgoal menu").show(ui, |ui| {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| {
                 if ui.button("New").clicked() {
-                    if app.doc.dirty() {
-                        app.pending = Some(Pending::New);
-                    } else {
-                        app.new_now();
-                    }
+                    app.request_new();
                 }
                 if ui.button("Open...").clicked() {
                     app.choose(Purpose::Open);

@@ -60,17 +60,14 @@ impl Playback {
             .iter()
             .map(|f| f.agent)
             .collect();
-        let pose = self.frames.get(k).map_or(
-            Pose {
+        // The frames are never empty (the first is the plan's start).
+        let pose = self.frames.get(k).map_or_else(
+            || Pose {
                 agent: [0.0, 0.0],
                 objects: Vec::new(),
                 carried: None,
             },
-            |f| Pose {
-                agent: f.agent,
-                objects: f.objects.clone(),
-                carried: f.carried,
-            },
+            Pose::of_frame,
         );
         (pose, trace)
     }

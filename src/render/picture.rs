@@ -24,11 +24,7 @@ fn framing(p: &Puzzle, size: [u32; 2]) -> View {
 /// The shapes of one picture: the puzzle in `pose`, under it the agent's path so far.
 fn shapes(p: &Puzzle, pose: &Pose, trace: &[[f64; 2]], view: &View) -> Vec<Instance> {
     let m = 1.0 / view.px_per_m;
-    let mut s = scene::puzzle(p, Some(pose), m);
-    // The path goes above the goal region and below the walls and objects.
-    let path = scene::path(trace, PLAN_PATH, 3.0, m);
-    s.splice(1..1, path);
-    s
+    scene::puzzle_over(p, Some(pose), m, scene::path(trace, PLAN_PATH, 3.0, m))
 }
 
 /// The puzzle as a still of `size` pixels: at its start, or with a plan at the plan's end, its
@@ -44,16 +40,8 @@ pub fn still(
         None => (Pose::start(p), Vec::new()),
         Some(plan) => {
             let frames = timeline::frames(p, plan, 0.05);
-            let last = frames.last().cloned();
             let trace: Vec<[f64; 2]> = frames.iter().map(|f| f.agent).collect();
-            let pose = last.map_or_else(
-                || Pose::start(p),
-                |f| Pose {
-                    agent: f.agent,
-                    objects: f.objects,
-                    carried: None,
-                },
-            );
+            let pose = frames.last().map_or_else(|| Pose::start(p), Pose::of_frame);
             (pose, trace)
         }
     };
@@ -101,14 +89,7 @@ pub fn plan_frames(p: &Puzzle, plan: &Plan, o: &GifOptions) -> Vec<(Pose, Vec<[f
     for (k, f) in frames.iter().enumerate() {
         trace.push(f.agent);
         if f.time + 1e-9 >= next || k + 1 == frames.len() {
-            out.push((
-                Pose {
-                    agent: f.agent,
-                    objects: f.objects.clone(),
-                    carried: f.carried,
-                },
-                trace.clone(),
-            ));
+            out.push((Pose::of_frame(f), trace.clone()));
             next = f.time + speed / fps;
         }
     }

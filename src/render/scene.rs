@@ -55,6 +55,15 @@ impl Pose {
         }
     }
 
+    /// A frame of a plan's animation.
+    pub fn of_frame(f: &crate::plan::timeline::Frame) -> Self {
+        Self {
+            agent: f.agent,
+            objects: f.objects.clone(),
+            carried: f.carried,
+        }
+    }
+
     /// A search configuration.
     pub fn of_state(s: &crate::state::State) -> Self {
         Self {
@@ -115,6 +124,25 @@ pub fn puzzle(p: &Puzzle, pose: Option<&Pose>, m_per_px: f64) -> Vec<Instance> {
             .outlined(EDGE, line),
     );
     out
+}
+
+/// [`puzzle`] with `under` drawn above the goal region and below the walls, objects and agent
+/// (paths, the density, the tree's edges).
+pub fn puzzle_over(
+    p: &Puzzle,
+    pose: Option<&Pose>,
+    m_per_px: f64,
+    under: Vec<Instance>,
+) -> Vec<Instance> {
+    let mut s = puzzle(p, pose, m_per_px);
+    // The goal region is the first shape.
+    s.splice(1..1, under);
+    s
+}
+
+/// Points as `[x, y]` pairs, meters.
+pub fn points(v: &[crate::geometry::Vec2]) -> Vec<[f64; 2]> {
+    v.iter().map(|z| [z.x, z.y]).collect()
 }
 
 /// A path `width_px` pixels wide.
