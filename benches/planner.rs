@@ -12,7 +12,8 @@ use subgoal::keyframes::Place;
 use subgoal::motion::{self, MotionConfig, Planner};
 use subgoal::puzzle::{self, Puzzle};
 use subgoal::state::State;
-use subgoal::subproblem::{SubSolveConfig, SubStats, sub_solve};
+use subgoal::subproblem::{SubSolveConfig, SubStats, Subgoal, sub_solve};
+use subgoal::task::Task;
 
 fn own(name: &str) -> Puzzle {
     let f = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -122,10 +123,10 @@ fn subproblems(c: &mut Criterion) {
     let cfg = SubSolveConfig::default();
     for name in ["free-cube", "walled-goal"] {
         let p = own(name);
-        let w = World::new(&p);
+        let task = Task::new(p.clone());
         let x = State::start(&p);
         let gi = p.goal_object().expect("a goal object");
-        let target = if name == "free-cube" {
+        let place = if name == "free-cube" {
             Place::InRegion(p.goal)
         } else {
             Place::At(Vec2::new(0.5, -0.5))
@@ -134,7 +135,8 @@ fn subproblems(c: &mut Criterion) {
             b.iter(|| {
                 let mut rng = ChaCha8Rng::seed_from_u64(1);
                 let mut stats = SubStats::default();
-                black_box(sub_solve(&w, &x, gi, target, &cfg, &mut rng, &mut stats).is_ok())
+                let g = Subgoal { object: gi, place };
+                black_box(sub_solve(&task, &x, g, &cfg, &mut rng, &mut stats).is_ok())
             })
         });
     }

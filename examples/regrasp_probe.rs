@@ -14,11 +14,12 @@ use std::time::Instant;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use subgoal::geometry::{Vec2, World};
+use subgoal::geometry::Vec2;
 use subgoal::keyframes::Place;
 use subgoal::puzzle;
 use subgoal::state::State;
-use subgoal::subproblem::{SubSolveConfig, SubStats, sub_solve};
+use subgoal::subproblem::{SubSolveConfig, SubStats, Subgoal, sub_solve};
+use subgoal::task::Task;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -35,7 +36,7 @@ fn main() {
         .unwrap_or_else(|e| panic!("{e}"))
         .puzzle;
     let gi = p.goal_object().expect("a goal object");
-    let w = World::new(&p);
+    let w = Task::new(p.clone());
     let (x0, x1, y0, y1) = (num(6), num(7), num(8), num(9));
     let cfg = SubSolveConfig {
         keyframe_attempts: 24,
@@ -63,17 +64,11 @@ fn main() {
     while let Some(me) = queue.pop_front() {
         let x = all[me].0.clone();
         let mut stats = SubStats::default();
-        if sub_solve(
-            &w,
-            &x,
-            gi,
-            Place::InRegion(p.goal),
-            &cfg,
-            &mut rng,
-            &mut stats,
-        )
-        .is_ok()
-        {
+        let g = Subgoal {
+            object: gi,
+            place: Place::InRegion(p.goal),
+        };
+        if sub_solve(&w, &x, g, &cfg, &mut rng, &mut stats).is_ok() {
             println!(
                 "goal reached after {} configurations, {:.1} s; the chain, last first:",
                 seen.len(),
@@ -97,9 +92,17 @@ fn main() {
                 if z.x < x0 || z.x > x1 || z.y < y0 || z.y > y1 {
                     continue;
                 }
-                if let Ok((_, next)) =
-                    sub_solve(&w, &x, gi, Place::At(z), &cfg, &mut rng, &mut stats)
-                    && seen.insert(key(&next))
+                if let Ok((_, next)) = sub_solve(
+                    &w,
+                    &x,
+                    Subgoal {
+                        object: gi,
+                        place: Place::At(z),
+                    },
+                    &cfg,
+                    &mut rng,
+                    &mut stats,
+                ) && seen.insert(key(&next))
                 {
                     all.push((next, me));
                     queue.push_back(all.len() - 1);

@@ -11,20 +11,20 @@ use std::time::Instant;
 
 use rand::Rng;
 
-use crate::geometry::{Vec2, World};
+use crate::geometry::Vec2;
 use crate::keyframes::{self, Place};
-use crate::puzzle::GoalRegion;
 use crate::state::State;
-use crate::subproblem::{PickPlace, SubFailure, SubSolveConfig, SubStats, sub_solve};
+use crate::subproblem::{PickPlace, SubFailure, SubSolveConfig, SubStats, Subgoal, sub_solve};
+use crate::task::Task;
 
-/// Settings of `solve`.
+/// Settings of `solve`. The subproblems it solves take their own settings
+/// ([`SubSolveConfig`]), which a search holds once for all its solvers.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolveConfig {
     /// Longest skeleton, in pick-places (3: up to two other objects before the goal object).
     pub max_depth: usize,
     /// Random restarts per skeleton.
     pub attempts: usize,
-    pub sub: SubSolveConfig,
 }
 
 impl Default for SolveConfig {
@@ -32,7 +32,6 @@ impl Default for SolveConfig {
         Self {
             max_depth: 3,
             attempts: 2,
-            sub: SubSolveConfig::default(),
         }
     }
 }
@@ -91,13 +90,10 @@ pub fn skeletons(n: usize, goal: usize, depth: usize) -> Vec<Vec<usize>> {
     out
 }
 
-/// The context of one `solve` call.
+/// `solve` on one task, with the settings of its subproblems.
 pub struct Solver<'a> {
-    pub world: &'a World,
-    pub goal: GoalRegion,
-    pub goal_object: usize,
-    /// Where objects may be put out of the way: `[x_min, x_max, y_min, y_max]`.
-    pub bounds: [f64; 4],
+    pub task: &'a Task,
+    pub sub: &'a SubSolveConfig,
 }
 
 impl Solver<'_> {
@@ -105,31 +101,29 @@ impl Solver<'_> {
     /// the last move, anywhere free before.
     fn place_for(&self, k: usize, len: usize) -> Place {
         if k + 1 == len {
-            Place::InRegion(self.goal)
+            Place::InRegion(*self.task.goal())
         } else {
-            Place::Anywhere(self.bounds)
+            Place::Anywhere(self.task.bounds())
         }
     }
 
     /// Bound 1: every object of the skeleton can be touched somewhere free, and the goal object
     /// fits in the goal region (ignoring the agent).
     fn mode_switches_alone(&self, state: &State, skeleton: &[usize], rng: &mut impl Rng) -> bool {
-        let goal_fits = (0..16).any(|_| {
-            let z = Vec2::new(
-                self.goal.center[0] + rng.random_range(-0.5..=0.5) * self.goal.size[0],
-                self.goal.center[1] + rng.random_range(-0.5..=0.5) * self.goal.size[1],
-            );
-            keyframes::object_fits(self.world, state, self.goal_object, z)
-        }) || keyframes::object_fits(
-            self.world,
-            state,
-            self.goal_object,
-            Vec2::from(self.goal.center),
-        );
+        let (world, goal, goal_object) =
+            (self.task.world(), self.task.goal(), self.task.goal_object());
+        let goal_fits =
+            (0..16).any(|_| {
+                let z = Vec2::new(
+                    goal.center[0] + rng.random_range(-0.5..=0.5) * goal.size[0],
+                    goal.center[1] + rng.random_range(-0.5..=0.5) * goal.size[1],
+                );
+                keyframes::object_fits(world, state, goal_object, z)
+            }) || keyframes::object_fits(world, state, goal_object, Vec2::from(goal.center));
         goal_fits
             && skeleton.iter().all(|&o| {
                 let here = Place::At(state.objects[o]);
-                !keyframes::keyframes(self.world, state, o, here, 4, rng)
+                !keyframes::keyframes(world, state, o, here, 4, rng)
                     .0
                     .is_empty()
             })
@@ -139,8 +133,14 @@ impl Solver<'_> {
     fn keyframes_jointly(&self, state: &State, skeleton: &[usize], rng: &mut impl Rng) -> bool {
         let mut s = state.clone();
         for (i, &o) in skeleton.iter().enumerate() {
-            let (k, _) =
-                keyframes::keyframes(self.world, &s, o, self.place_for(i, skeleton.len()), 6, rng);
+            let (k, _) = keyframes::keyframes(
+                self.task.world(),
+                &s,
+                o,
+                self.place_for(i, skeleton.len()),
+                6,
+                rng,
+            );
             let Some(k) = k.first() else { return false };
             s = s.with_moved(o, k.object_at, k.place);
         }
@@ -159,7 +159,7 @@ impl Solver<'_> {
     ) -> Result<Vec<PickPlace>, SolveFailure> {
         let mut deepest = SolveFailure::ModeSwitch;
         let late = || deadline.is_some_and(|d| Instant::now() >= d);
-        for skeleton in skeletons(state.objects.len(), self.goal_object, cfg.max_depth) {
+        for skeleton in skeletons(state.objects.len(), self.task.goal_object(), cfg.max_depth) {
             if late() {
                 return Err(SolveFailure::Timeout);
             }
@@ -178,15 +178,11 @@ impl Solver<'_> {
                 let mut steps = Vec::new();
                 let mut failed = None;
                 for (i, &o) in skeleton.iter().enumerate() {
-                    match sub_solve(
-                        self.world,
-                        &s,
-                        o,
-                        self.place_for(i, skeleton.len()),
-                        &cfg.sub,
-                        rng,
-                        stats,
-                    ) {
+                    let g = Subgoal {
+                        object: o,
+                        place: self.place_for(i, skeleton.len()),
+                    };
+                    match sub_solve(self.task, &s, g, self.sub, rng, stats) {
                         Ok((step, next)) => {
                             steps.push(step);
                             s = next;

@@ -29,11 +29,12 @@ pub mod geometry;
 pub mod keyframes;
 pub mod lgp;
 pub mod motion;
+pub mod palette;
 pub mod pcg;
 pub mod plan;
 pub mod puzzle;
 #[cfg(feature = "rerun")]
-pub mod record;
+pub mod recording;
 #[cfg(feature = "gui")]
 pub mod render;
 pub mod search;
@@ -41,3 +42,4 @@ pub mod seed;
 pub mod state;
 pub mod subgoals;
 pub mod subproblem;
+pub mod task;

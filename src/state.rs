@@ -33,3 +33,39 @@ impl State {
         s
     }
 }
+
+/// A configuration at any instant, also in the middle of a carry: the [`State`] (the carried
+/// object where it is now) and which object, if any, the agent carries. What the renderer
+/// draws, the editor and the recorder play back.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pose {
+    pub state: State,
+    pub carried: Option<usize>,
+}
+
+impl Pose {
+    /// The puzzle's start, nothing carried.
+    pub fn start(p: &Puzzle) -> Self {
+        State::start(p).into()
+    }
+
+    /// The agent's center, meters, as an `[x, y]` pair.
+    pub fn agent(&self) -> [f64; 2] {
+        self.state.agent.to_array()
+    }
+
+    /// Object `i`'s center, meters, as an `[x, y]` pair.
+    pub fn object(&self, i: usize) -> Option<[f64; 2]> {
+        self.state.objects.get(i).map(|v| v.to_array())
+    }
+}
+
+impl From<State> for Pose {
+    /// A configuration between actions: nothing carried.
+    fn from(state: State) -> Self {
+        Pose {
+            state,
+            carried: None,
+        }
+    }
+}

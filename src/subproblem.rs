@@ -3,10 +3,11 @@
 
 use rand::Rng;
 
-use crate::geometry::{Grasp, Mover, Vec2, World};
+use crate::geometry::{Grasp, Mover, Vec2};
 use crate::keyframes::{self, KeyframeStats, Place};
 use crate::motion::{self, CSpace, MotionConfig, MotionFailure};
 use crate::state::State;
+use crate::task::Task;
 
 /// Settings of `sub_solve`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -69,34 +70,42 @@ pub struct SubStats {
     pub motion_queries: usize,
 }
 
-/// Solves P~(state, (object, place)). On success returns the pick-place and the configuration
-/// it ends in.
+/// A subgoal g = (o, z) of the paper: put object `object` at `place`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Subgoal {
+    /// The object's index in the puzzle.
+    pub object: usize,
+    /// Where it goes: a point z, or a region.
+    pub place: Place,
+}
+
+/// Solves P~(state, g): pick `g.object`, place it at `g.place`. On success returns the
+/// pick-place and the configuration it ends in.
 pub fn sub_solve(
-    world: &World,
+    task: &Task,
     state: &State,
-    object: usize,
-    place: Place,
+    g: Subgoal,
     cfg: &SubSolveConfig,
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
-    let free = CSpace::new(world, &state.objects, Mover::Free);
-    sub_solve_in(world, &free, state, object, place, cfg, rng, stats)
+    let free = CSpace::new(task.world(), &state.objects, Mover::Free);
+    sub_solve_in(task, &free, state, g, cfg, rng, stats)
 }
 
 /// [`sub_solve`] with the free agent's C-space of `state` built beforehand: several subproblems
 /// from one configuration share it.
-#[allow(clippy::too_many_arguments)]
 pub fn sub_solve_in(
-    world: &World,
+    task: &Task,
     free: &CSpace,
     state: &State,
-    object: usize,
-    place: Place,
+    g: Subgoal,
     cfg: &SubSolveConfig,
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
+    let world = task.world();
+    let Subgoal { object, place } = g;
     if let Place::At(z) = place
         && !keyframes::object_fits(world, state, object, z)
     {

@@ -121,14 +121,14 @@ fn every_run_has_its_own_recorded_seed() {
     let alone = bench::jobs(&scenes[1..], &parse_methods("mbts").unwrap(), 10, 0);
     assert!(alone.iter().all(|j| seeds.contains(&j.seed)));
     // free-cube has no Hum subgoals: no hum-r runs for it.
-    assert!(!jobs.iter().any(|j| j.method == "hum-r" && j.scene == 0));
+    assert!(!jobs.iter().any(|j| j.method == subgoal::search::Preset::HumR && j.scene == 0));
 }
 
 #[test]
 fn reports_are_written_with_plots() {
     let out = tmp("report");
     let base = RunRecord {
-        schema: bench::record::SCHEMA,
+        schema: bench::runs::SCHEMA,
         scene: "p6-wall".into(),
         file: "p6-wall.g".into(),
         file_hash: "h".into(),

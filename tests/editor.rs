@@ -13,7 +13,7 @@ use egui_kittest::kittest::Queryable;
 use subgoal::app::EditorApp;
 use subgoal::app::document::Document;
 use subgoal::app::tools::{Selection, Tool};
-use subgoal::search::{ForwardSearch, SearchConfig};
+use subgoal::search::{ForwardSearch, Preset};
 
 /// A file dropped on the window.
 #[derive(Debug)]
@@ -52,7 +52,7 @@ fn editor(path: &Path) -> Harness<'static, EditorApp> {
 }
 
 fn screen(h: &Harness<'_, EditorApp>, p: [f64; 2]) -> Pos2 {
-    h.state().canvas.to_screen(p)
+    h.state().edit.canvas.to_screen(p)
 }
 
 fn press(h: &mut Harness<'_, EditorApp>, at: Pos2, pressed: bool) {
@@ -95,13 +95,13 @@ fn a_wall_drag_adds_one_wall_with_the_dragged_extent_and_undo_removes_it() {
     let dir = tmp_dir("wall");
     let path = copy_puzzle("free-cube.toml", &dir);
     let mut h = editor(&path);
-    let before = h.state().doc.puzzle().clone();
+    let before = h.state().edit.doc.puzzle().clone();
     h.get_by_label("Wall").click();
     h.run_steps(2);
-    assert_eq!(h.state().tool, Tool::Wall);
+    assert_eq!(h.state().edit.tool, Tool::Wall);
     // Grid points (snap is on, 5 cm steps).
     drag(&mut h, [-1.0, 0.5], [-0.5, 0.8]);
-    let p = h.state().doc.puzzle().clone();
+    let p = h.state().edit.doc.puzzle().clone();
     assert_eq!(
         p.walls.len(),
         before.walls.len() + 1,
@@ -112,15 +112,19 @@ fn a_wall_drag_adds_one_wall_with_the_dragged_extent_and_undo_removes_it() {
     assert!((w.shape.center[1] - 0.65).abs() < 1e-9, "{:?}", w.shape);
     assert!((w.shape.size[0] - 0.5).abs() < 1e-9, "{:?}", w.shape);
     assert!((w.shape.size[1] - 0.3).abs() < 1e-9, "{:?}", w.shape);
-    assert!(h.state().doc.dirty());
+    assert!(h.state().edit.doc.dirty());
     h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
     h.run_steps(2);
-    assert_eq!(h.state().doc.puzzle(), &before, "undo restores the puzzle");
-    assert!(!h.state().doc.dirty());
+    assert_eq!(
+        h.state().edit.doc.puzzle(),
+        &before,
+        "undo restores the puzzle"
+    );
+    assert!(!h.state().edit.doc.dirty());
     h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z);
     h.run_steps(2);
     assert_eq!(
-        h.state().doc.puzzle().walls.len(),
+        h.state().edit.doc.puzzle().walls.len(),
         before.walls.len() + 1,
         "redo"
     );
@@ -131,22 +135,26 @@ fn a_hum_subgoal_placed_for_the_selected_object_is_saved_to_the_file() {
     let dir = tmp_dir("hum");
     let path = copy_puzzle("four-blocks.toml", &dir);
     let mut h = editor(&path);
-    let object = h.state().doc.puzzle().objects[0].clone();
-    let hums = h.state().doc.puzzle().hum_subgoals.len();
+    let object = h.state().edit.doc.puzzle().objects[0].clone();
+    let hums = h.state().edit.doc.puzzle().hum_subgoals.len();
     click(&mut h, object.shape.center);
-    assert_eq!(h.state().selection, Some(Selection::Object(0)));
+    assert_eq!(h.state().edit.selection, Some(Selection::Object(0)));
     h.key_press(Key::H);
     h.run_steps(2);
-    assert_eq!(h.state().tool, Tool::Hum);
+    assert_eq!(h.state().edit.tool, Tool::Hum);
     click(&mut h, [0.0, 0.25]);
-    let p = h.state().doc.puzzle().clone();
+    let p = h.state().edit.doc.puzzle().clone();
     assert_eq!(p.hum_subgoals.len(), hums + 1);
     let added = p.hum_subgoals.last().expect("added");
     assert_eq!(added.object.as_deref(), Some(object.name.as_str()));
     assert!(added.position[0].abs() < 1e-9 && (added.position[1] - 0.25).abs() < 1e-9);
     h.key_press_modifiers(Modifiers::COMMAND, Key::S);
     h.run_steps(2);
-    assert!(!h.state().doc.dirty(), "saved: {:?}", h.state().error);
+    assert!(
+        !h.state().edit.doc.dirty(),
+        "saved: {:?}",
+        h.state().error()
+    );
     let back = subgoal::puzzle::load(&path)
         .expect("the saved file loads")
         .puzzle;
@@ -163,6 +171,7 @@ fn step_runs_one_iteration_and_the_tree_lists_the_searched_configurations() {
     let end = Instant::now() + Duration::from_secs(120);
     while h
         .state()
+        .session
         .stepper
         .as_ref()
         .is_none_or(|s| s.busy() || s.nodes.is_empty())
@@ -173,13 +182,13 @@ fn step_runs_one_iteration_and_the_tree_lists_the_searched_configurations() {
     }
     h.run_steps(3);
     let app = h.state();
-    let s = app.stepper.as_ref().expect("a search");
+    let s = app.session.stepper.as_ref().expect("a search");
     assert_eq!(s.counts.iterations, 1, "one iteration of Alg. 1");
     // The same search, run here directly, reports the same configurations.
     let mut direct = ForwardSearch::new(
-        app.doc.puzzle().clone(),
-        SearchConfig::preset("rnd-fpr").expect("preset"),
-        app.seed,
+        app.edit.doc.puzzle().clone(),
+        Preset::RndFpr.config(),
+        app.session.seed,
     );
     direct.step();
     assert_eq!(direct.nodes().len(), s.nodes.len());
@@ -203,19 +212,19 @@ fn step_runs_one_iteration_and_the_tree_lists_the_searched_configurations() {
     // Clicking a configuration shows it on the canvas, where editing stops until Esc.
     h.get_by_label_contains(&rows[1]).click();
     h.run_steps(2);
-    assert_eq!(h.state().view_node, Some(1));
-    let walls = h.state().doc.puzzle().walls.len();
+    assert_eq!(h.state().session.view_node, Some(1));
+    let walls = h.state().edit.doc.puzzle().walls.len();
     h.get_by_label("Wall").click();
     h.run_steps(2);
     drag(&mut h, [-1.0, 0.5], [-0.5, 0.8]);
     assert_eq!(
-        h.state().doc.puzzle().walls.len(),
+        h.state().edit.doc.puzzle().walls.len(),
         walls,
         "no edits while viewing x1"
     );
     h.key_press(Key::Escape);
     h.run_steps(2);
-    assert_eq!(h.state().view_node, None);
+    assert_eq!(h.state().session.view_node, None);
 }
 
 #[test]
@@ -227,8 +236,8 @@ fn unsaved_changes_are_kept_until_the_user_discards_them() {
     h.get_by_label("Wall").click();
     h.run_steps(2);
     drag(&mut h, [-1.0, 0.5], [-0.5, 0.8]);
-    let edited = h.state().doc.puzzle().clone();
-    assert!(h.state().doc.dirty());
+    let edited = h.state().edit.doc.puzzle().clone();
+    assert!(h.state().edit.doc.dirty());
     let drop = |h: &mut Harness<'_, EditorApp>| {
         h.input_mut()
             .dropped_files
@@ -239,12 +248,16 @@ fn unsaved_changes_are_kept_until_the_user_discards_them() {
     assert!(h.query_by_label("Unsaved changes").is_some(), "asks first");
     h.get_by_label("Cancel").click();
     h.run_steps(2);
-    assert_eq!(h.state().doc.puzzle(), &edited, "cancel keeps the edit");
+    assert_eq!(
+        h.state().edit.doc.puzzle(),
+        &edited,
+        "cancel keeps the edit"
+    );
     drop(&mut h);
     h.get_by_label("Discard").click();
     h.run_steps(2);
     assert_eq!(
-        h.state().doc.path(),
+        h.state().edit.doc.path(),
         Some(other.as_path()),
         "discard opens the file"
     );
@@ -258,7 +271,7 @@ fn dropping_a_malformed_file_shows_the_error_and_keeps_the_puzzle() {
     let dir = tmp_dir("bad");
     let path = copy_puzzle("free-cube.toml", &dir);
     let mut h = editor(&path);
-    let before = h.state().doc.puzzle().clone();
+    let before = h.state().edit.doc.puzzle().clone();
     let bad = dir.join("bad.toml");
     std::fs::write(
         &bad,
@@ -269,14 +282,18 @@ fn dropping_a_malformed_file_shows_the_error_and_keeps_the_puzzle() {
         .dropped_files
         .push(std::sync::Arc::new(Dropped(bad.clone())));
     h.run_steps(3);
-    let err = h.state().error.clone().expect("an error is shown");
+    let err = h
+        .state()
+        .error()
+        .map(str::to_string)
+        .expect("an error is shown");
     assert!(err.contains("bad.toml") && err.contains(":4"), "{err}");
     assert!(
         h.query_by_label_contains("cannot open").is_some(),
         "the error is on screen"
     );
-    assert_eq!(h.state().doc.puzzle(), &before);
-    assert_eq!(h.state().doc.path(), Some(path.as_path()));
+    assert_eq!(h.state().edit.doc.puzzle(), &before);
+    assert_eq!(h.state().edit.doc.path(), Some(path.as_path()));
 }
 
 fn near(px: &image::Rgba<u8>, want: [f32; 3], what: &str) {
@@ -304,10 +321,10 @@ fn the_canvas_paint_callback_draws_the_scene_in_the_window() {
         .build_eframe(|cc| EditorApp::new(cc, doc, None));
     h.run_steps(3);
     let img = h.render().expect("renders");
-    let p = h.state().doc.puzzle().clone();
+    let p = h.state().edit.doc.puzzle().clone();
     let ppp = h.ctx.pixels_per_point();
     let px = |w: [f64; 2]| {
-        let s = h.state().canvas.to_screen(w);
+        let s = h.state().edit.canvas.to_screen(w);
         *img.get_pixel((s.x * ppp) as u32, (s.y * ppp) as u32)
     };
     let a = subgoal::render::scene::AGENT;
@@ -334,15 +351,15 @@ fn export_view_as_png_writes_the_canvas() {
     h.get_by_label("Export").click();
     h.run_steps(2);
     let out = dir.join("free-cube.png");
-    assert!(h.state().error.is_none(), "{:?}", h.state().error);
+    assert!(h.state().error().is_none(), "{:?}", h.state().error());
     let img = image::open(&out).expect("a PNG").to_rgba8();
-    let r = h.state().canvas.rect;
+    let r = h.state().edit.canvas.rect;
     assert_eq!(
         img.dimensions(),
         (r.width().round() as u32, r.height().round() as u32)
     );
-    let p = h.state().doc.puzzle().clone();
-    let s = h.state().canvas.to_screen(p.agent.start) - r.min;
+    let p = h.state().edit.doc.puzzle().clone();
+    let s = h.state().edit.canvas.to_screen(p.agent.start) - r.min;
     let a = subgoal::render::scene::AGENT;
     near(
         img.get_pixel(s.x as u32, s.y as u32),
@@ -365,7 +382,7 @@ fn random_session(seed: u64) {
     let dir = tmp_dir(&format!("random-{seed}"));
     let path = copy_puzzle("four-blocks.toml", &dir);
     let mut h = editor(&path);
-    let original = h.state().doc.puzzle().clone();
+    let original = h.state().edit.doc.puzzle().clone();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let keys = [Key::Delete, Key::Escape, Key::Backspace];
     for _ in 0..120 {
@@ -402,16 +419,16 @@ fn random_session(seed: u64) {
         }
     }
     let mut steps = 0;
-    while h.state().doc.can_undo() {
+    while h.state().edit.doc.can_undo() {
         h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
         h.run_steps(1);
         steps += 1;
     }
     assert!(steps >= 3, "seed {seed}: only {steps} undo steps");
     assert_eq!(
-        h.state().doc.puzzle(),
+        h.state().edit.doc.puzzle(),
         &original,
         "seed {seed}: every change was undone"
     );
-    assert!(!h.state().doc.dirty());
+    assert!(!h.state().edit.doc.dirty());
 }

@@ -8,14 +8,14 @@ use std::time::{Duration, Instant};
 
 use subgoal::plan::validate;
 use subgoal::puzzle::{self, Puzzle};
-use subgoal::search::{ForwardSearch, SearchConfig, Status, TABLE1};
+use subgoal::search::{ForwardSearch, Preset, Status};
 
 fn load(name: &str) -> Puzzle {
     puzzle::load(&common::own(name)).expect("loads").puzzle
 }
 
 fn solve(p: &Puzzle, method: &str, seed: u64, secs: f64) -> (Status, ForwardSearch) {
-    let cfg = SearchConfig::preset(method).expect("a Table I method");
+    let cfg = method.parse::<Preset>().expect("a Table I method").config();
     let mut s = ForwardSearch::new(p.clone(), cfg, seed);
     let st = s
         .run(Some(Instant::now() + Duration::from_secs_f64(secs)), |_| {})
@@ -27,7 +27,7 @@ fn solve(p: &Puzzle, method: &str, seed: u64, secs: f64) -> (Status, ForwardSear
 fn every_method_solves_free_cube_and_walled_goal() {
     for name in ["free-cube", "walled-goal"] {
         let p = load(name);
-        for method in TABLE1 {
+        for method in Preset::ALL.map(Preset::name) {
             let (st, s) = solve(&p, method, 1, 60.0);
             let Status::Solved(plan) = st else {
                 panic!("{method} did not solve {name}: {:?}", s.counts())

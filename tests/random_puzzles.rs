@@ -9,7 +9,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use subgoal::plan::validate;
 use subgoal::puzzle::{self, Object, RoundedBox, Wall};
-use subgoal::search::{ForwardSearch, SearchConfig, Status, TABLE1};
+use subgoal::search::{ForwardSearch, Preset, SearchConfig, Status};
 
 #[test]
 fn random_puzzles_give_valid_plans_or_none() {
@@ -60,13 +60,9 @@ fn random_puzzles_give_valid_plans_or_none() {
         if p.validate().is_err() {
             continue;
         }
-        let method = TABLE1[tried % TABLE1.len()];
+        let method = Preset::ALL[tried % Preset::ALL.len()];
         tried += 1;
-        let mut s = ForwardSearch::new(
-            p.clone(),
-            SearchConfig::preset(method).expect("preset"),
-            tried as u64,
-        );
+        let mut s = ForwardSearch::new(p.clone(), method.config(), tried as u64);
         if let Status::Solved(plan) = s
             .run(Some(Instant::now() + Duration::from_millis(300)), |_| {})
             .clone()

@@ -13,8 +13,8 @@ use std::process::Command;
 use rerun::TimelineName;
 use rerun::log::{Chunk, LogMsg};
 use subgoal::puzzle;
-use subgoal::record::Recorder;
-use subgoal::search::{ForwardSearch, SearchConfig, Status};
+use subgoal::recording::Recorder;
+use subgoal::search::{ForwardSearch, Preset, Status};
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("subgoal-rec-{}", std::process::id()));
@@ -92,7 +92,7 @@ fn record_search(
     out: &Path,
 ) -> (usize, usize, Status) {
     let p = puzzle::load(puzzle_file).unwrap().puzzle;
-    let cfg = SearchConfig::preset(method).unwrap();
+    let cfg = method.parse::<Preset>().unwrap().config();
     let mut rec = Recorder::create(out, &p, Some(cfg.method)).unwrap();
     let mut search = ForwardSearch::new(p, cfg, seed);
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);

@@ -4,19 +4,19 @@ mod common;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use subgoal::geometry::World;
 use subgoal::keyframes::Place;
 use subgoal::plan::validate;
 use subgoal::puzzle;
 use subgoal::state::State;
-use subgoal::subproblem::{SubFailure, SubSolveConfig, SubStats, sub_solve, to_plan};
+use subgoal::subproblem::{SubFailure, SubSolveConfig, SubStats, Subgoal, sub_solve, to_plan};
+use subgoal::task::Task;
 
 #[test]
 fn free_cube_to_the_goal_in_one_pick_place() {
     let p = puzzle::load(&common::own("free-cube"))
         .expect("loads")
         .puzzle;
-    let w = World::new(&p);
+    let w = Task::new(p.clone());
     let x0 = State::start(&p);
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let mut stats = SubStats::default();
@@ -24,8 +24,10 @@ fn free_cube_to_the_goal_in_one_pick_place() {
     let (step, x1) = sub_solve(
         &w,
         &x0,
-        gi,
-        Place::InRegion(p.goal),
+        Subgoal {
+            object: gi,
+            place: Place::InRegion(p.goal),
+        },
         &SubSolveConfig::default(),
         &mut rng,
         &mut stats,
@@ -41,7 +43,7 @@ fn a_blocked_place_fails_with_the_reason() {
     let p = puzzle::load(&common::own("walled-goal"))
         .expect("loads")
         .puzzle;
-    let w = World::new(&p);
+    let w = Task::new(p.clone());
     let x0 = State::start(&p);
     let mut rng = ChaCha8Rng::seed_from_u64(8);
     let mut stats = SubStats::default();
@@ -50,8 +52,10 @@ fn a_blocked_place_fails_with_the_reason() {
     let r = sub_solve(
         &w,
         &x0,
-        gi,
-        Place::At(x0.objects[0]),
+        Subgoal {
+            object: gi,
+            place: Place::At(x0.objects[0]),
+        },
         &SubSolveConfig::default(),
         &mut rng,
         &mut stats,
@@ -61,8 +65,10 @@ fn a_blocked_place_fails_with_the_reason() {
     let r = sub_solve(
         &w,
         &x0,
-        gi,
-        Place::InRegion(p.goal),
+        Subgoal {
+            object: gi,
+            place: Place::InRegion(p.goal),
+        },
         &SubSolveConfig::default(),
         &mut rng,
         &mut stats,

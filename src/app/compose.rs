@@ -7,48 +7,49 @@ use crate::render::{Instance, scene};
 impl EditorApp {
     /// The shapes the canvas draws now, whether editing is possible, and the text labels.
     pub(super) fn scene_shapes(&self) -> (Vec<Instance>, bool, Labels) {
-        let p = self.doc.puzzle();
-        let m = 1.0 / self.canvas.view.px_per_m;
+        let p = self.edit.doc.puzzle();
+        let m = 1.0 / self.edit.canvas.view.px_per_m;
         let mut labels: Labels = p
             .hum_subgoals
             .iter()
             .enumerate()
             .map(|(i, h)| (h.position, format!("{}", i + 1)))
             .collect();
-        if let Some(pb) = self.playback.as_ref().filter(|pb| pb.active) {
+        if let Some(pb) = self.session.playback.as_ref().filter(|pb| pb.active) {
             let (pose, trace) = pb.pose();
             let path = scene::path(&trace, scene::PLAN_PATH, 3.0, m);
             return (scene::puzzle_over(p, Some(&pose), m, path), false, labels);
         }
-        let stepper = self.stepper.as_ref().filter(|_| self.search_current());
+        let session = &self.session;
+        let stepper = session.stepper.as_ref().filter(|_| session.current(p));
         let Some(st) = stepper else {
             return (scene::puzzle(p, None, m), true, labels);
         };
-        let shown = self.view_node.filter(|n| *n < st.nodes.len());
+        let shown = session.view_node.filter(|n| *n < st.nodes.len());
         let focus = shown.or(st.last_selected).filter(|n| *n < st.nodes.len());
         let mut under = Vec::new();
         let mut over = Vec::new();
         if let Some(n) = focus {
             for pr in &st.proposals[n] {
-                if self.overlays.density
+                if session.overlays.density
                     && let Some(d) = &pr.density
                 {
                     under.extend(scene::density(d));
                 }
                 let pts = scene::points;
-                if self.overlays.raw {
+                if session.overlays.raw {
                     over.extend(scene::dots(&pts(&pr.raw), scene::RAW_CANDIDATE, 2.5, m));
                 }
-                if self.overlays.kept {
+                if session.overlays.kept {
                     over.extend(scene::dots(&pts(&pr.kept), scene::KEPT_CANDIDATE, 4.0, m));
                 }
             }
-            if self.overlays.failed {
+            if session.overlays.failed {
                 let f: Vec<[f64; 2]> = st.failures[n].iter().map(|f| [f.z.x, f.z.y]).collect();
                 over.extend(scene::dots(&f, scene::FAILED, 3.5, m));
             }
         }
-        if self.overlays.edges {
+        if session.overlays.edges {
             for node in &st.nodes {
                 if let Some((_, step)) = &node.parent {
                     let c = scene::points(&step.carry);
@@ -70,7 +71,7 @@ impl EditorApp {
                 }
             }
         }
-        let pose = shown.map(|n| scene::Pose::of_state(&st.nodes[n].state));
+        let pose = shown.map(|n| crate::state::Pose::from(st.nodes[n].state.clone()));
         let mut s = scene::puzzle_over(p, pose.as_ref(), m, under);
         s.extend(over);
         if let Some(n) = shown {

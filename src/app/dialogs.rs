@@ -1,61 +1,52 @@
 //! The editor's modal dialogs: the file chooser's outcome, the unsaved-changes question and
-//! the error window.
+//! the error window. What the user answers comes back as an [`Action`].
 
-use super::files::Purpose;
+use super::action::Action;
 use super::{EditorApp, Pending};
 
 impl EditorApp {
-    pub(super) fn dialogs(&mut self, ctx: &egui::Context) {
-        if let Some(ch) = &mut self.chooser
+    /// Draws the open dialogs; the action the user chose in them, if any.
+    pub(super) fn dialogs(&mut self, ctx: &egui::Context) -> Option<Action> {
+        let mut action = None;
+        let shell = &mut self.shell;
+        if let Some(ch) = &mut shell.chooser
             && let Some(choice) = ch.show(ctx)
         {
             let purpose = ch.purpose;
-            self.chooser = None;
-            if let Some(path) = choice {
-                match purpose {
-                    Purpose::Open => self.request_open(path),
-                    Purpose::SaveAs => self.save_as(&path),
-                    Purpose::ExportPng => self.export_png(&path),
-                    Purpose::OpenPlan => self.open_plan(&path),
-                }
-            }
+            shell.chooser = None;
+            action = choice.map(|path| Action::Chosen(purpose, path));
         }
-        if let Some(pending) = self.pending.clone() {
+        if let Some(pending) = shell.pending.clone() {
             let mut answer = None;
             egui::Modal::new(egui::Id::unique("subgoal unsaved")).show(ctx, |ui| {
                 ui.heading("Unsaved changes");
                 ui.label(format!(
                     "{} has changes that are not saved.",
-                    self.doc.puzzle().name
+                    self.edit.doc.puzzle().name
                 ));
                 ui.horizontal(|ui| {
                     if ui.button("Save").clicked() {
-                        answer = Some(0);
+                        answer = Some(Some(true));
                     }
                     if ui.button("Discard").clicked() {
-                        answer = Some(1);
+                        answer = Some(Some(false));
                     }
                     if ui.button("Cancel").clicked() {
-                        answer = Some(2);
+                        answer = Some(None);
                     }
                 });
             });
-            match answer {
-                Some(0) => {
-                    self.pending = None;
-                    if self.save() {
-                        self.resume(ctx, pending);
-                    }
+            if let Some(answer) = answer {
+                shell.pending = None;
+                if let Some(save_first) = answer {
+                    action = Some(Action::Resume {
+                        save_first,
+                        pending,
+                    });
                 }
-                Some(1) => {
-                    self.pending = None;
-                    self.resume(ctx, pending);
-                }
-                Some(_) => self.pending = None,
-                None => {}
             }
         }
-        if let Some(e) = self.error.clone() {
+        if let Some(e) = shell.error.clone() {
             let mut close = false;
             egui::Window::new("Error")
                 .collapsible(false)
@@ -68,18 +59,22 @@ impl EditorApp {
                     }
                 });
             if close {
-                self.error = None;
+                shell.error = None;
             }
         }
+        action
     }
 
-    fn resume(&mut self, ctx: &egui::Context, pending: Pending) {
+    /// Goes on with a change that waited for the unsaved-changes question.
+    pub(super) fn resume(&mut self, pending: Pending) {
         match pending {
             Pending::Open(p) => self.open_now(&p),
             Pending::New => self.new_now(),
             Pending::Close => {
-                self.allow_close = true;
-                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                self.shell.allow_close = true;
+                if let Some(ctx) = &self.shell.ctx {
+                    ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                }
             }
         }
     }

@@ -1,6 +1,11 @@
 //! The editor and search stepper (`subgoal edit`): eframe with the wgpu backend, egui panels
 //! around a canvas drawn by our own shape pipeline ([`crate::render`]).
 //!
+//! The editor's state is grouped by concern: [`Editing`] (the document, tool, selection,
+//! canvas, problems), [`Session`] (the search and its playback) and the shell (files, dialogs,
+//! messages). Each panel is a function of the state it shows that returns the [`Action`] the
+//! user asked for; [`EditorApp::apply`] is the one place that carries actions out.
+//!
 //! - [`document`]: the puzzle under edit, its file, undo / redo;
 //! - [`tools`] and [`canvas`]: the editing tools and their pointer gestures;
 //! - [`problems`]: live validation;
@@ -10,40 +15,42 @@
 //!   shows; `dialogs`: the modal dialogs; `playback`: a plan played back; `stats`: frame
 //!   timing.
 
+mod action;
 pub mod canvas;
 mod compose;
 mod dialogs;
 pub mod document;
+mod editing;
 pub mod files;
 mod panels;
 mod playback;
 pub mod problems;
 mod search_panel;
+mod session;
 mod stats;
 pub mod stepper;
 pub mod tools;
 
+pub use action::Action;
+pub use editing::Editing;
+pub use session::{Overlays, Session};
+
 use std::path::{Path, PathBuf};
 
-use canvas::Canvas;
 use document::Document;
 use files::{FileChooser, Purpose, Recent};
 use playback::Playback;
-use problems::Problem;
 use stats::FrameStats;
-use stepper::Stepper;
-use tools::{Selection, Tool};
 
 use crate::puzzle::{Agent, GoalRegion, Puzzle, RoundedBox, WALL_COLOR, Wall};
 use crate::render::ShapeRenderer;
-use crate::search::SearchConfig;
 
 /// Text to write at world points (meters).
 type Labels = Vec<([f64; 2], String)>;
 
 /// A change that would drop unsaved work, waiting for the user's answer.
 #[derive(Debug, Clone, PartialEq)]
-enum Pending {
+pub enum Pending {
     Open(PathBuf),
     New,
     Close,
@@ -51,56 +58,26 @@ enum Pending {
 
 /// The editor application.
 pub struct EditorApp {
-    pub doc: Document,
-    pub tool: Tool,
-    pub selection: Option<Selection>,
-    pub canvas: Canvas,
-    pub problems: Vec<Problem>,
-    problems_rev: Option<u64>,
-    /// The Table I configuration chosen, and its switches.
-    pub preset: String,
-    pub config: SearchConfig,
-    pub seed: u64,
-    /// Search time one Run may use before it pauses, seconds.
-    pub run_budget: f64,
-    pub stepper: Option<Stepper>,
-    /// The search configuration shown on the canvas.
-    pub view_node: Option<usize>,
-    pub playback: Option<Playback>,
-    pub overlays: Overlays,
+    pub edit: Editing,
+    pub session: Session,
+    shell: Shell,
+}
+
+/// The window around the canvas: files, dialogs, messages, the title and frame timing.
+struct Shell {
     chooser: Option<FileChooser>,
+    /// A change waiting for the answer to the unsaved-changes question.
     pending: Option<Pending>,
+    /// The user chose to close despite unsaved changes.
     allow_close: bool,
-    pub recent: Recent,
+    recent: Recent,
     /// The last error, shown until dismissed.
-    pub error: Option<String>,
+    error: Option<String>,
     /// The last notice (saved, opened with warnings, ...).
-    pub notice: Option<String>,
+    notice: Option<String>,
     title: String,
     ctx: Option<egui::Context>,
     stats: FrameStats,
-}
-
-/// Which search overlays are drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Overlays {
-    pub raw: bool,
-    pub kept: bool,
-    pub density: bool,
-    pub failed: bool,
-    pub edges: bool,
-}
-
-impl Default for Overlays {
-    fn default() -> Self {
-        Self {
-            raw: true,
-            kept: true,
-            density: true,
-            failed: true,
-            edges: true,
-        }
-    }
 }
 
 /// A new puzzle: a 4 x 4 m walled arena with the agent and the goal region, no objects yet.
@@ -163,33 +140,32 @@ impl EditorApp {
             let r = ShapeRenderer::new(&rs.device, rs.target_format);
             rs.renderer.write().callback_resources.insert(r);
         }
-        let preset = "rnd-fpr".to_string();
-        let config = SearchConfig::preset(&preset).unwrap_or_default();
+        let ctx = Some(cc.egui_ctx.clone());
         Self {
-            doc,
-            tool: Tool::Select,
-            selection: None,
-            canvas: Canvas::default(),
-            problems: Vec::new(),
-            problems_rev: None,
-            preset,
-            config,
-            seed: 0,
-            run_budget: 300.0,
-            stepper: None,
-            view_node: None,
-            playback: None,
-            overlays: Overlays::default(),
-            chooser: None,
-            pending: None,
-            allow_close: false,
-            recent: Recent::load(config_dir.map(|d| d.join("recent.txt"))),
-            error: None,
-            notice: None,
-            title: String::new(),
-            ctx: Some(cc.egui_ctx.clone()),
-            stats: FrameStats::new(),
+            edit: Editing::new(doc),
+            session: Session::new(ctx.clone()),
+            shell: Shell {
+                chooser: None,
+                pending: None,
+                allow_close: false,
+                recent: Recent::load(config_dir.map(|d| d.join("recent.txt"))),
+                error: None,
+                notice: None,
+                title: String::new(),
+                ctx,
+                stats: FrameStats::new(),
+            },
         }
+    }
+
+    /// The error shown, if any.
+    pub fn error(&self) -> Option<&str> {
+        self.shell.error.as_deref()
+    }
+
+    /// The notice shown, if any.
+    pub fn notice(&self) -> Option<&str> {
+        self.shell.notice.as_deref()
     }
 
     /// Opens `path` now, replacing the document (unsaved changes are the caller's concern).
@@ -198,22 +174,22 @@ impl EditorApp {
         match Document::open(path) {
             Ok((doc, warnings)) => {
                 self.replace_doc(doc);
-                self.recent.add(path);
-                self.error = None;
-                self.notice = Some(if warnings.is_empty() {
+                self.shell.recent.add(path);
+                self.shell.error = None;
+                self.shell.notice = Some(if warnings.is_empty() {
                     format!("opened {}", path.display())
                 } else {
                     format!("opened {}: {}", path.display(), warnings.join("; "))
                 });
             }
-            Err(e) => self.error = Some(format!("cannot open: {e}")),
+            Err(e) => self.shell.error = Some(format!("cannot open: {e}")),
         }
     }
 
     /// Opens `path`, asking first when there are unsaved changes.
     pub fn request_open(&mut self, path: PathBuf) {
-        if self.doc.dirty() {
-            self.pending = Some(Pending::Open(path));
+        if self.edit.doc.dirty() {
+            self.shell.pending = Some(Pending::Open(path));
         } else {
             self.open_now(&path);
         }
@@ -221,8 +197,8 @@ impl EditorApp {
 
     /// Starts a new puzzle, asking first when there are unsaved changes.
     pub fn request_new(&mut self) {
-        if self.doc.dirty() {
-            self.pending = Some(Pending::New);
+        if self.edit.doc.dirty() {
+            self.shell.pending = Some(Pending::New);
         } else {
             self.new_now();
         }
@@ -234,22 +210,21 @@ impl EditorApp {
 
     /// Puts `doc` in place of the document, with a fresh view and no search.
     fn replace_doc(&mut self, doc: Document) {
-        self.doc = doc;
-        self.problems_rev = None;
-        self.selection = None;
-        self.stepper = None;
-        self.view_node = None;
-        self.playback = None;
-        self.canvas.fit_pending = true;
+        self.edit.replace_doc(doc);
+        self.session.clear();
     }
 
     /// Saves to the document's path, or asks for one. Returns whether it was saved.
     pub fn save(&mut self) -> bool {
-        match self.doc.save() {
+        match self.edit.doc.save() {
             Ok(true) => {
-                self.notice = self.doc.path().map(|p| format!("saved {}", p.display()));
-                if let Some(p) = self.doc.path().map(Path::to_path_buf) {
-                    self.recent.add(&p);
+                self.shell.notice = self
+                    .edit
+                    .doc
+                    .path()
+                    .map(|p| format!("saved {}", p.display()));
+                if let Some(p) = self.edit.doc.path().map(Path::to_path_buf) {
+                    self.shell.recent.add(&p);
                 }
                 true
             }
@@ -258,24 +233,25 @@ impl EditorApp {
                 false
             }
             Err(e) => {
-                self.error = Some(format!("cannot save: {e}"));
+                self.shell.error = Some(format!("cannot save: {e}"));
                 false
             }
         }
     }
 
     fn save_as(&mut self, path: &Path) {
-        match self.doc.save_as(path) {
+        match self.edit.doc.save_as(path) {
             Ok(()) => {
-                self.notice = Some(format!("saved {}", path.display()));
-                self.recent.add(path);
+                self.shell.notice = Some(format!("saved {}", path.display()));
+                self.shell.recent.add(path);
             }
-            Err(e) => self.error = Some(format!("cannot save: {e}")),
+            Err(e) => self.shell.error = Some(format!("cannot save: {e}")),
         }
     }
 
     fn choose(&mut self, purpose: Purpose) {
         let dir = self
+            .edit
             .doc
             .path()
             .and_then(Path::parent)
@@ -283,7 +259,7 @@ impl EditorApp {
             .map(Path::to_path_buf)
             .or_else(|| std::env::current_dir().ok())
             .unwrap_or_else(|| PathBuf::from("."));
-        let stem = self.doc.path().and_then(Path::file_stem).map_or_else(
+        let stem = self.edit.doc.path().and_then(Path::file_stem).map_or_else(
             || "untitled".to_string(),
             |s| s.to_string_lossy().into_owned(),
         );
@@ -292,62 +268,11 @@ impl EditorApp {
             Purpose::SaveAs => format!("{stem}.toml"),
             Purpose::ExportPng => format!("{stem}.png"),
         };
-        self.chooser = Some(FileChooser::new(purpose, dir, &name));
+        self.shell.chooser = Some(FileChooser::new(purpose, dir, &name));
     }
 
-    /// Starts a fresh search of the current puzzle with the chosen configuration and seed.
-    pub fn reset_search(&mut self) {
-        self.view_node = None;
-        self.playback = None;
-        if !self.problems.is_empty() {
-            self.stepper = None;
-            self.error = Some("the puzzle has problems: fix them before searching".into());
-            return;
-        }
-        self.stepper = Some(Stepper::start(
-            self.doc.puzzle().clone(),
-            self.config.clone(),
-            self.seed,
-            self.ctx.clone(),
-        ));
-    }
-
-    /// Whether the running search is of the puzzle as it is now.
-    pub fn search_current(&self) -> bool {
-        self.stepper
-            .as_ref()
-            .is_some_and(|s| &s.puzzle == self.doc.puzzle())
-    }
-
-    /// One iteration of Alg. 1 (starting a search first when there is none for this puzzle).
-    pub fn step_search(&mut self) {
-        if !self.search_current() {
-            self.reset_search();
-        }
-        if let Some(s) = &mut self.stepper {
-            s.step();
-        }
-    }
-
-    /// Iterations one after another, for at most [`Self::run_budget`] seconds of search.
-    pub fn run_search(&mut self) {
-        if !self.search_current() {
-            self.reset_search();
-        }
-        let budget = std::time::Duration::from_secs_f64(self.run_budget.max(0.0));
-        if let Some(s) = &mut self.stepper {
-            s.run(budget);
-        }
-    }
-
-    fn refresh_problems(&mut self) {
-        if self.problems_rev != Some(self.doc.revision()) {
-            self.problems = problems::problems(self.doc.puzzle());
-            self.problems_rev = Some(self.doc.revision());
-        }
-    }
-
-    fn shortcuts(&mut self, ctx: &egui::Context) {
+    /// What the keyboard shortcuts ask for in this frame.
+    fn shortcuts(&self, ctx: &egui::Context) -> Vec<Action> {
         use egui::{Key, KeyboardShortcut, Modifiers};
         let sc = |m: Modifiers, k: Key| KeyboardShortcut::new(m, k);
         let cmd_shift = Modifiers::COMMAND | Modifiers::SHIFT;
@@ -361,63 +286,65 @@ impl EditorApp {
             let new = i.consume_shortcut(&sc(Modifiers::COMMAND, Key::N));
             (redo, undo, redo_y, save_as, save, open, new)
         });
-        if self.chooser.is_some() || self.pending.is_some() {
-            return;
+        let mut out = Vec::new();
+        if self.shell.chooser.is_some() || self.shell.pending.is_some() {
+            return out;
         }
         if redo || redo_y {
-            self.doc.redo();
+            out.push(Action::Redo);
         } else if undo {
-            self.doc.undo();
+            out.push(Action::Undo);
         }
         if save_as {
-            self.choose(Purpose::SaveAs);
+            out.push(Action::Choose(Purpose::SaveAs));
         } else if save {
-            self.save();
+            out.push(Action::Save);
         }
         if open {
-            self.choose(Purpose::Open);
+            out.push(Action::Choose(Purpose::Open));
         }
         if new {
-            self.request_new();
+            out.push(Action::New);
         }
         if ctx.egui_wants_keyboard_input() {
-            return;
+            return out;
         }
         let plain = |i: &egui::InputState, k: Key| i.key_pressed(k) && i.modifiers.is_none();
-        for t in Tool::ALL {
+        for t in tools::Tool::ALL {
             if ctx.input(|i| plain(i, t.key())) {
-                self.tool = t;
+                out.push(Action::Tool(t));
             }
         }
         if ctx.input(|i| plain(i, Key::F)) {
-            self.canvas.fit(self.doc.puzzle().bounds());
+            out.push(Action::Fit);
         }
         if ctx.input(|i| plain(i, Key::Delete) || plain(i, Key::Backspace))
-            && let Some(s) = self.selection.take()
+            && let Some(s) = self.edit.selection
         {
-            self.doc.edit(|p| tools::delete(p, s));
+            out.push(Action::Delete(s));
         }
         if ctx.input(|i| plain(i, Key::Escape)) {
-            self.view_node = None;
-            if let Some(p) = &mut self.playback {
-                p.active = false;
-            }
+            out.push(Action::StopShowing);
         }
+        out
     }
 
     fn title(&self) -> String {
-        let name = self.doc.path().and_then(Path::file_name).map_or_else(
-            || self.doc.puzzle().name.clone(),
+        let name = self.edit.doc.path().and_then(Path::file_name).map_or_else(
+            || self.edit.doc.puzzle().name.clone(),
             |n| n.to_string_lossy().into_owned(),
         );
-        let mark = if self.doc.dirty() { " *" } else { "" };
+        let mark = if self.edit.doc.dirty() { " *" } else { "" };
         format!("{name}{mark} - subgoal")
     }
 
     fn handle_close(&mut self, ctx: &egui::Context) {
-        if ctx.input(|i| i.viewport().close_requested()) && self.doc.dirty() && !self.allow_close {
+        if ctx.input(|i| i.viewport().close_requested())
+            && self.edit.doc.dirty()
+            && !self.shell.allow_close
+        {
             ctx.send_viewport_cmd(egui::ViewportCommand::CancelClose);
-            self.pending = Some(Pending::Close);
+            self.shell.pending = Some(Pending::Close);
         }
     }
 
@@ -444,17 +371,17 @@ impl EditorApp {
         let plan = match crate::plan::Plan::load(path) {
             Ok(p) => p,
             Err(e) => {
-                self.error = Some(format!("cannot open the plan: {e}"));
+                self.shell.error = Some(format!("cannot open the plan: {e}"));
                 return;
             }
         };
-        match crate::plan::validate(self.doc.puzzle(), &plan) {
+        match crate::plan::validate(self.edit.doc.puzzle(), &plan) {
             Ok(_) => {
-                self.playback = Some(Playback::new(self.doc.puzzle(), plan));
-                self.notice = Some(format!("{}: the plan is valid", path.display()));
+                self.session.playback = Some(Playback::new(self.edit.doc.puzzle(), plan));
+                self.shell.notice = Some(format!("{}: the plan is valid", path.display()));
             }
             Err(e) => {
-                self.error = Some(format!(
+                self.shell.error = Some(format!(
                     "{}: the plan is not valid for this puzzle: {e}",
                     path.display()
                 ))
@@ -464,16 +391,16 @@ impl EditorApp {
 
     fn export_png(&mut self, path: &Path) {
         let size = [
-            self.canvas.rect.width().round().max(1.0) as u32,
-            self.canvas.rect.height().round().max(1.0) as u32,
+            self.edit.canvas.rect.width().round().max(1.0) as u32,
+            self.edit.canvas.rect.height().round().max(1.0) as u32,
         ];
         let shapes = self.scene_shapes().0;
         let result = crate::render::Offscreen::new()
-            .and_then(|mut r| r.render(&self.canvas.view, size, &shapes))
+            .and_then(|mut r| r.render(&self.edit.canvas.view, size, &shapes))
             .and_then(|img| crate::render::write_png(&img, path));
         match result {
-            Ok(()) => self.notice = Some(format!("exported {}", path.display())),
-            Err(e) => self.error = Some(format!("cannot export: {e}")),
+            Ok(()) => self.shell.notice = Some(format!("exported {}", path.display())),
+            Err(e) => self.shell.error = Some(format!("cannot export: {e}")),
         }
     }
 }
@@ -481,47 +408,67 @@ impl EditorApp {
 impl eframe::App for EditorApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
-        self.frame_stats(frame);
-        if let Some(s) = &mut self.stepper
-            && s.poll()
-            && let Some(plan) = s.plan().cloned()
-            && self.playback.as_ref().is_none_or(|pb| pb.plan != plan)
-        {
-            self.playback = Some(Playback::new(self.doc.puzzle(), plan));
-        }
+        let nodes = self.session.stepper.as_ref().map_or(0, |s| s.nodes.len());
+        self.shell.stats.record(frame, nodes);
+        self.session.poll(self.edit.doc.puzzle());
         self.handle_close(&ctx);
         self.handle_drops(&ctx);
-        self.shortcuts(&ctx);
-        self.refresh_problems();
-        let title = self.title();
-        if title != self.title {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
-            self.title = title;
+        let mut actions = self.shortcuts(&ctx);
+        for a in std::mem::take(&mut actions) {
+            self.apply(a);
         }
-        panels::menu_bar(self, ui);
-        panels::status_bar(self, ui);
-        panels::right_panel(self, ui);
-        search_panel::left_panel(self, ui);
+        self.edit.refresh_problems();
+        let title = self.title();
+        if title != self.shell.title {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.shell.title = title;
+        }
+        actions.extend(panels::menu_bar(ui, &mut self.edit, &self.shell.recent));
+        panels::status_bar(
+            ui,
+            &self.edit,
+            &self.shell.stats,
+            self.shell.notice.as_deref(),
+        );
+        actions.extend(panels::right_panel(ui, &self.edit));
+        let current = self.session.current(self.edit.doc.puzzle());
+        let can_search = self.edit.problems.is_empty();
+        actions.extend(search_panel::left_panel(
+            ui,
+            &mut self.session,
+            current,
+            can_search,
+        ));
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
                 let (shapes, editable, labels) = self.scene_shapes();
+                let Editing {
+                    doc,
+                    tool,
+                    selection,
+                    canvas,
+                    problems,
+                    ..
+                } = &mut self.edit;
                 let scene = canvas::Scene {
                     shapes,
                     editable,
-                    problems: &self.problems,
+                    problems,
                     labels,
                 };
-                self.canvas
-                    .show(ui, &mut self.doc, self.tool, &mut self.selection, scene);
+                canvas.show(ui, doc, *tool, selection, scene);
             });
-        if let Some(pb) = &mut self.playback
+        if let Some(pb) = &mut self.session.playback
             && pb.active
             && pb.playing
         {
             pb.advance(ctx.input(|i| f64::from(i.stable_dt)));
             ctx.request_repaint();
         }
-        self.dialogs(&ctx);
+        actions.extend(self.dialogs(&ctx));
+        for a in actions {
+            self.apply(a);
+        }
     }
 }

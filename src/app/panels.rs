@@ -3,91 +3,96 @@
 
 use egui::{DragValue, RichText};
 
-use super::files::Purpose;
+use super::action::Action;
+use super::editing::Editing;
+use super::files::{Purpose, Recent};
+use super::stats::FrameStats;
 use super::tools::{Selection, Tool};
-use super::EditorApp;
 
-pub(super) fn menu_bar(app: &mut EditorApp, ui: &mut egui::Ui) {
+/// The menu and tool bars; the view switches (grid, snap, step) change `edit.canvas` directly.
+pub(super) fn menu_bar(ui: &mut egui::Ui, edit: &mut Editing, recent: &Recent) -> Option<Action> {
+    let mut action = None;
+    let mut ask = |a: Action| action = Some(a);
     egui::Panel::top("subgoal menu").show(ui, |ui| {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| {
                 if ui.button("New").clicked() {
-                    app.request_new();
+                    ask(Action::New);
                 }
                 if ui.button("Open...").clicked() {
-                    app.choose(Purpose::Open);
+                    ask(Action::Choose(Purpose::Open));
                 }
                 ui.menu_button("Open recent", |ui| {
-                    if app.recent.items.is_empty() {
+                    if recent.items.is_empty() {
                         ui.label("(none)");
                     }
-                    for p in app.recent.items.clone() {
+                    for p in recent.items.clone() {
                         if ui.button(p.display().to_string()).clicked() {
-                            app.request_open(p);
+                            ask(Action::Open(p));
                         }
                     }
                 });
                 ui.separator();
                 if ui.button("Save").clicked() {
-                    app.save();
+                    ask(Action::Save);
                 }
                 if ui.button("Save as...").clicked() {
-                    app.choose(Purpose::SaveAs);
+                    ask(Action::Choose(Purpose::SaveAs));
                 }
                 ui.separator();
                 if ui.button("Open plan...").clicked() {
-                    app.choose(Purpose::OpenPlan);
+                    ask(Action::Choose(Purpose::OpenPlan));
                 }
                 if ui.button("Export view as PNG...").clicked() {
-                    app.choose(Purpose::ExportPng);
+                    ask(Action::Choose(Purpose::ExportPng));
                 }
             });
             ui.menu_button("Edit", |ui| {
                 if ui
-                    .add_enabled(app.doc.can_undo(), egui::Button::new("Undo"))
+                    .add_enabled(edit.doc.can_undo(), egui::Button::new("Undo"))
                     .clicked()
                 {
-                    app.doc.undo();
+                    ask(Action::Undo);
                 }
                 if ui
-                    .add_enabled(app.doc.can_redo(), egui::Button::new("Redo"))
+                    .add_enabled(edit.doc.can_redo(), egui::Button::new("Redo"))
                     .clicked()
                 {
-                    app.doc.redo();
+                    ask(Action::Redo);
                 }
             });
             ui.menu_button("View", |ui| {
                 if ui.button("Fit to scene").clicked() {
-                    app.canvas.fit(app.doc.puzzle().bounds());
+                    ask(Action::Fit);
                 }
-                ui.checkbox(&mut app.canvas.grid, "Grid");
-                ui.checkbox(&mut app.canvas.snap, "Snap to grid");
+                ui.checkbox(&mut edit.canvas.grid, "Grid");
+                ui.checkbox(&mut edit.canvas.snap, "Snap to grid");
             });
         });
         ui.horizontal(|ui| {
             for t in Tool::ALL {
                 if ui
-                    .selectable_label(app.tool == t, t.label())
+                    .selectable_label(edit.tool == t, t.label())
                     .on_hover_text(t.tip())
                     .clicked()
                 {
-                    app.tool = t;
+                    ask(Action::Tool(t));
                 }
             }
             ui.separator();
             if ui
-                .add_enabled(app.doc.can_undo(), egui::Button::new("Undo"))
+                .add_enabled(edit.doc.can_undo(), egui::Button::new("Undo"))
                 .on_hover_text("Undo (Ctrl+Z)")
                 .clicked()
             {
-                app.doc.undo();
+                ask(Action::Undo);
             }
             if ui
-                .add_enabled(app.doc.can_redo(), egui::Button::new("Redo"))
+                .add_enabled(edit.doc.can_redo(), egui::Button::new("Redo"))
                 .on_hover_text("Redo (Ctrl+Shift+Z)")
                 .clicked()
             {
-                app.doc.redo();
+                ask(Action::Redo);
             }
             ui.separator();
             if ui
@@ -95,13 +100,13 @@ pub(super) fn menu_bar(app: &mut EditorApp, ui: &mut egui::Ui) {
                 .on_hover_text("Fit the view to the scene (F)")
                 .clicked()
             {
-                app.canvas.fit(app.doc.puzzle().bounds());
+                ask(Action::Fit);
             }
-            ui.checkbox(&mut app.canvas.grid, "Grid");
-            ui.checkbox(&mut app.canvas.snap, "Snap");
+            ui.checkbox(&mut edit.canvas.grid, "Grid");
+            ui.checkbox(&mut edit.canvas.snap, "Snap");
             let l = ui.label("step");
             ui.add(
-                DragValue::new(&mut app.canvas.step)
+                DragValue::new(&mut edit.canvas.step)
                     .range(0.005..=1.0)
                     .speed(0.005)
                     .suffix(" m"),
@@ -110,23 +115,30 @@ pub(super) fn menu_bar(app: &mut EditorApp, ui: &mut egui::Ui) {
             .on_hover_text("Grid step");
         });
     });
+    action
 }
 
-pub(super) fn status_bar(app: &mut EditorApp, ui: &mut egui::Ui) {
+/// The status bar: the cursor, the zoom, the tool, frame timing and the last notice.
+pub(super) fn status_bar(
+    ui: &mut egui::Ui,
+    edit: &Editing,
+    stats: &FrameStats,
+    notice: Option<&str>,
+) {
     egui::Panel::bottom("subgoal status").show(ui, |ui| {
         ui.horizontal(|ui| {
-            match app.canvas.cursor {
+            match edit.canvas.cursor {
                 Some([x, y]) => ui.monospace(format!("x {x:>8.3} m  y {y:>8.3} m")),
                 None => ui.monospace("x        - m  y        - m"),
             };
             ui.separator();
-            ui.label(format!("{:.0} px/m", app.canvas.view.px_per_m));
+            ui.label(format!("{:.0} px/m", edit.canvas.view.px_per_m));
             ui.separator();
-            ui.label(format!("tool: {}", app.tool.label()));
+            ui.label(format!("tool: {}", edit.tool.label()));
             ui.separator();
-            let (interval, cpu) = app.stats.shown;
+            let (interval, cpu) = stats.shown;
             ui.label(format!("frame {interval:.1} ms, cpu {cpu:.1} ms"));
-            if let Some(n) = &app.notice {
+            if let Some(n) = notice {
                 ui.separator();
                 ui.label(n);
             }
@@ -134,13 +146,23 @@ pub(super) fn status_bar(app: &mut EditorApp, ui: &mut egui::Ui) {
     });
 }
 
-pub(super) fn right_panel(app: &mut EditorApp, ui: &mut egui::Ui) {
+/// The puzzle's name and agent radius, the selection's properties and the problems.
+pub(super) fn right_panel(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
+    let mut action = None;
+    let edited = |f: &dyn Fn(&mut crate::puzzle::Puzzle)| {
+        let mut p = edit.doc.puzzle().clone();
+        f(&mut p);
+        Action::Edit {
+            puzzle: Box::new(p),
+            select: edit.selection,
+        }
+    };
     egui::Panel::right("subgoal properties")
         .default_size(270.0)
         .show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
                 ui.heading("Puzzle");
-                let mut name = app.doc.puzzle().name.clone();
+                let mut name = edit.doc.puzzle().name.clone();
                 ui.horizontal(|ui| {
                     let l = ui.label("Name");
                     if ui
@@ -148,10 +170,10 @@ pub(super) fn right_panel(app: &mut EditorApp, ui: &mut egui::Ui) {
                         .labelled_by(l.id)
                         .changed()
                     {
-                        app.doc.edit(|p| p.name = name.clone());
+                        action = Some(edited(&|p| p.name = name.clone()));
                     }
                 });
-                let mut agent_r = app.doc.puzzle().agent.radius;
+                let mut agent_r = edit.doc.puzzle().agent.radius;
                 ui.horizontal(|ui| {
                     let l = ui.label("Agent radius");
                     if ui
@@ -164,36 +186,40 @@ pub(super) fn right_panel(app: &mut EditorApp, ui: &mut egui::Ui) {
                         .labelled_by(l.id)
                         .changed()
                     {
-                        app.doc.edit(|p| p.agent.radius = agent_r);
+                        action = Some(edited(&|p| p.agent.radius = agent_r));
                     }
                 });
                 ui.separator();
-                properties(app, ui);
+                if let Some(a) = properties(ui, edit) {
+                    action = Some(a);
+                }
                 ui.separator();
-                ui.heading(format!("Problems ({})", app.problems.len()));
-                if app.problems.is_empty() {
+                ui.heading(format!("Problems ({})", edit.problems.len()));
+                if edit.problems.is_empty() {
                     ui.label("none: the puzzle can be planned");
                 }
-                for pr in app.problems.clone() {
+                for pr in &edit.problems {
                     let r = ui.selectable_label(
                         false,
                         RichText::new(&pr.message).color(egui::Color32::from_rgb(180, 20, 20)),
                     );
                     if r.clicked() && pr.about.is_some() {
-                        app.selection = pr.about;
+                        action = Some(Action::Select(pr.about));
                     }
                 }
             });
         });
+    action
 }
 
-/// Numeric fields of the selection.
-fn properties(app: &mut EditorApp, ui: &mut egui::Ui) {
-    let Some(sel) = app.selection else {
+/// Numeric fields of the selection; the edit or deletion asked for.
+fn properties(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
+    let Some(sel) = edit.selection else {
         ui.label("Nothing selected. Click a thing with the Select tool.");
-        return;
+        return None;
     };
-    let mut p = app.doc.puzzle().clone();
+    let mut p = edit.doc.puzzle().clone();
+    let mut select = Some(sel);
     let mut delete = false;
     match sel {
         Selection::Wall(i) if i < p.walls.len() => {
@@ -262,29 +288,30 @@ fn properties(app: &mut EditorApp, ui: &mut egui::Ui) {
                     .clicked()
                 {
                     p.hum_subgoals.swap(i, i - 1);
-                    app.selection = Some(Selection::Hum(i - 1));
+                    select = Some(Selection::Hum(i - 1));
                 }
                 if ui
                     .add_enabled(i + 1 < p.hum_subgoals.len(), egui::Button::new("Later"))
                     .clicked()
                 {
                     p.hum_subgoals.swap(i, i + 1);
-                    app.selection = Some(Selection::Hum(i + 1));
+                    select = Some(Selection::Hum(i + 1));
                 }
             });
             delete = ui.button("Delete subgoal").clicked();
         }
-        _ => {
-            app.selection = None;
-            return;
-        }
-    }
-    if &p != app.doc.puzzle() {
-        app.doc.edit(|q| *q = p);
+        // The selection no longer exists.
+        _ => return Some(Action::Select(None)),
     }
     if delete {
-        app.doc.edit(|q| super::tools::delete(q, sel));
-        app.selection = None;
+        Some(Action::Delete(sel))
+    } else if &p != edit.doc.puzzle() || select != edit.selection {
+        Some(Action::Edit {
+            puzzle: Box::new(p),
+            select,
+        })
+    } else {
+        None
     }
 }
 

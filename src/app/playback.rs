@@ -3,7 +3,7 @@
 use crate::plan::Plan;
 use crate::plan::timeline::{self, Frame};
 use crate::puzzle::Puzzle;
-use crate::render::Pose;
+use crate::state::Pose;
 
 /// Frame spacing of the animation, seconds at 1 m/s.
 const DT: f64 = 1.0 / 60.0;
@@ -58,16 +58,17 @@ impl Playback {
             .saturating_sub(1);
         let trace: Vec<[f64; 2]> = self.frames[..=k.min(self.frames.len().saturating_sub(1))]
             .iter()
-            .map(|f| f.agent)
+            .map(|f| f.agent())
             .collect();
         // The frames are never empty (the first is the plan's start).
         let pose = self.frames.get(k).map_or_else(
-            || Pose {
-                agent: [0.0, 0.0],
-                objects: Vec::new(),
-                carried: None,
+            || {
+                Pose::from(crate::state::State {
+                    agent: crate::geometry::Vec2::ZERO,
+                    objects: Vec::new(),
+                })
             },
-            Pose::of_frame,
+            |f| f.pose.clone(),
         );
         (pose, trace)
     }
@@ -85,12 +86,12 @@ mod tests {
         let plan = Plan::load("tests/data/free-cube-plan.json".as_ref()).unwrap();
         let mut pb = Playback::new(&p, plan);
         let (start, _) = pb.pose();
-        assert_eq!(start.objects[0], p.objects[0].shape.center);
+        assert_eq!(start.object(0), Some(p.objects[0].shape.center));
         pb.advance(pb.duration() + 1.0);
         assert!((pb.time - pb.duration()).abs() < 1e-12);
         assert!(!pb.playing);
         let (end, trace) = pb.pose();
-        assert!(p.goal.contains(end.objects[0]), "the cube ends in the goal");
+        assert!(end.object(0).is_some_and(|c| p.goal.contains(c)), "the cube ends in the goal");
         assert!(trace.len() > 2);
     }
 }

@@ -3,37 +3,52 @@
 
 use egui::{DragValue, RichText};
 
-use super::EditorApp;
+use super::action::Action;
+use super::session::Session;
 use super::stepper::tree_rows;
-use crate::search::{SearchConfig, Status, TABLE1};
+use crate::search::{Preset, Status};
 
-pub(super) fn left_panel(app: &mut EditorApp, ui: &mut egui::Ui) {
+/// The search panel. The settings, the configuration shown and the playback are the
+/// session's own and change it directly; Step / Run / Pause / Reset come back as the action.
+/// `current`: the search is of the puzzle as it is now; `can_search`: the puzzle has no
+/// problems.
+pub(super) fn left_panel(
+    ui: &mut egui::Ui,
+    app: &mut Session,
+    current: bool,
+    can_search: bool,
+) -> Option<Action> {
+    let mut action = None;
     egui::Panel::left("subgoal search")
         .default_size(300.0)
         .show(ui, |ui| {
             ui.heading("Search");
             search_settings(app, ui);
             ui.separator();
-            search_controls(app, ui);
+            action = search_controls(app, ui, current, can_search);
             ui.separator();
             tree(app, ui);
             playback(app, ui);
         });
+    action
 }
 
-fn search_settings(app: &mut EditorApp, ui: &mut egui::Ui) {
-    let before = (app.preset.clone(), app.config.clone(), app.seed);
+fn search_settings(app: &mut Session, ui: &mut egui::Ui) {
+    let before = (app.config.clone(), app.seed);
+    let mut preset = Preset::of(&app.config);
     egui::ComboBox::from_label("Method")
-        .selected_text(app.preset.clone())
+        .selected_text(app.config.name())
         .show_ui(ui, |ui| {
-            for name in TABLE1 {
-                ui.selectable_value(&mut app.preset, name.to_string(), name);
+            for p in Preset::ALL {
+                ui.selectable_value(&mut preset, Some(p), p.name());
             }
         });
-    if app.preset != before.0
-        && let Some(c) = SearchConfig::preset(&app.preset)
+    if let Some(p) = preset
+        && Some(p) != Preset::of(&app.config)
     {
-        app.config = c;
+        let motion = app.config.sub.motion;
+        app.config = p.config();
+        app.config.sub.motion = motion;
     }
     if app.config.method != crate::search::Method::Mbts {
         ui.horizontal(|ui| {
@@ -44,7 +59,6 @@ fn search_settings(app: &mut EditorApp, ui: &mut egui::Ui) {
             ui.checkbox(&mut app.config.reject, "Reject")
                 .on_hover_text("at most two similar configurations");
         });
-        app.preset = app.config.name();
     }
     ui.horizontal(|ui| {
         let l = ui.label("Seed");
@@ -59,7 +73,7 @@ fn search_settings(app: &mut EditorApp, ui: &mut egui::Ui) {
         .labelled_by(l.id)
         .on_hover_text("search time one Run may use before it pauses");
     });
-    if (app.preset.clone(), app.config.clone(), app.seed) != before
+    if (app.config.clone(), app.seed) != before
         && app
             .stepper
             .as_ref()
@@ -69,40 +83,43 @@ fn search_settings(app: &mut EditorApp, ui: &mut egui::Ui) {
     }
 }
 
-fn search_controls(app: &mut EditorApp, ui: &mut egui::Ui) {
-    let can_search = app.problems.is_empty();
-    let stale = app.stepper.is_some() && !app.search_current();
+fn search_controls(
+    app: &mut Session,
+    ui: &mut egui::Ui,
+    current: bool,
+    can_search: bool,
+) -> Option<Action> {
+    let mut action = None;
+    let stale = app.stepper.is_some() && !current;
     let running = app.stepper.as_ref().is_some_and(|s| s.running);
     let ended = app
         .stepper
         .as_ref()
-        .is_some_and(|s| app.search_current() && s.status != Status::Running);
+        .is_some_and(|s| current && s.status != Status::Running);
     ui.horizontal(|ui| {
         if ui
             .add_enabled(can_search && !running && !ended, egui::Button::new("Step"))
             .on_hover_text("one iteration of Alg. 1")
             .clicked()
         {
-            app.step_search();
+            action = Some(Action::Step);
         }
         if running {
-            if ui.button("Pause").clicked()
-                && let Some(s) = &mut app.stepper
-            {
-                s.pause();
+            if ui.button("Pause").clicked() {
+                action = Some(Action::Pause);
             }
         } else if ui
             .add_enabled(can_search && !ended, egui::Button::new("Run"))
             .clicked()
         {
-            app.run_search();
+            action = Some(Action::Run);
         }
         if ui
             .add_enabled(can_search, egui::Button::new("Reset"))
             .on_hover_text("a fresh search of the puzzle as it is now")
             .clicked()
         {
-            app.reset_search();
+            action = Some(Action::Reset);
         }
     });
     if !can_search {
@@ -137,9 +154,10 @@ fn search_controls(app: &mut EditorApp, ui: &mut egui::Ui) {
         ui.checkbox(&mut app.overlays.failed, "failed");
         ui.checkbox(&mut app.overlays.edges, "edges");
     });
+    action
 }
 
-fn tree(app: &mut EditorApp, ui: &mut egui::Ui) {
+fn tree(app: &mut Session, ui: &mut egui::Ui) {
     let Some(s) = &app.stepper else {
         ui.label("Step or Run to search the puzzle.");
         return;
@@ -218,7 +236,7 @@ fn tree(app: &mut EditorApp, ui: &mut egui::Ui) {
     });
 }
 
-fn playback(app: &mut EditorApp, ui: &mut egui::Ui) {
+fn playback(app: &mut Session, ui: &mut egui::Ui) {
     let Some(pb) = &mut app.playback else {
         return;
     };

@@ -3,8 +3,6 @@
 
 use std::time::Instant;
 
-use super::EditorApp;
-
 /// Frame timing, for the status bar (and stderr with `SUBGOAL_FRAME_STATS=1`).
 #[derive(Debug, Clone)]
 pub(super) struct FrameStats {
@@ -32,29 +30,29 @@ impl FrameStats {
     }
 }
 
-impl EditorApp {
-    pub(super) fn frame_stats(&mut self, frame: &eframe::Frame) {
+impl FrameStats {
+    /// Counts one frame; `nodes` is the size of the search tree, for the printed line.
+    pub(super) fn record(&mut self, frame: &eframe::Frame, nodes: usize) {
         let now = Instant::now();
-        if let Some(last) = self.stats.last {
-            self.stats.interval_sum += (now - last).as_secs_f64() * 1e3;
-            self.stats.cpu_sum += f64::from(frame.info().cpu_usage.unwrap_or(0.0)) * 1e3;
-            self.stats.frames += 1;
+        if let Some(last) = self.last {
+            self.interval_sum += (now - last).as_secs_f64() * 1e3;
+            self.cpu_sum += f64::from(frame.info().cpu_usage.unwrap_or(0.0)) * 1e3;
+            self.frames += 1;
         }
-        self.stats.last = Some(now);
-        if (now - self.stats.since).as_secs_f64() >= 2.0 && self.stats.frames > 0 {
-            let n = f64::from(self.stats.frames);
-            self.stats.shown = (self.stats.interval_sum / n, self.stats.cpu_sum / n);
-            if self.stats.print {
-                let nodes = self.stepper.as_ref().map_or(0, |s| s.nodes.len());
+        self.last = Some(now);
+        if (now - self.since).as_secs_f64() >= 2.0 && self.frames > 0 {
+            let n = f64::from(self.frames);
+            self.shown = (self.interval_sum / n, self.cpu_sum / n);
+            if self.print {
                 eprintln!(
                     "frames {}: interval {:.1} ms, cpu {:.2} ms, {} configurations",
-                    self.stats.frames, self.stats.shown.0, self.stats.shown.1, nodes
+                    self.frames, self.shown.0, self.shown.1, nodes
                 );
             }
-            self.stats.frames = 0;
-            self.stats.interval_sum = 0.0;
-            self.stats.cpu_sum = 0.0;
-            self.stats.since = now;
+            self.frames = 0;
+            self.interval_sum = 0.0;
+            self.cpu_sum = 0.0;
+            self.since = now;
         }
     }
 }

@@ -4,16 +4,14 @@
 //! The worker runs [`ForwardSearch::step`], one iteration at a time, and sends every
 //! iteration's events with the configurations it added; the UI never waits for it.
 
-use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
-use crate::geometry::Vec2;
 use crate::plan::Plan;
 use crate::puzzle::Puzzle;
-use crate::search::{Counts, ForwardSearch, Node, SearchConfig, SearchEvent, Status};
-use crate::subgoals::DensityGrid;
-use crate::subproblem::SubFailure;
+use crate::search::{
+    Counts, Failure, ForwardSearch, Node, Proposal, SearchConfig, SearchEvent, Status,
+};
 
 /// Lines of the event log kept in the UI.
 pub const LOG_LINES: usize = 2000;
@@ -41,23 +39,6 @@ struct Update {
     running: bool,
     /// Commands the worker has taken in so far.
     acked: u64,
-}
-
-/// Subgoal candidates proposed while expanding a configuration.
-#[derive(Debug, Clone)]
-pub struct Proposal {
-    pub object: usize,
-    pub raw: Vec<Vec2>,
-    pub kept: Vec<Vec2>,
-    pub density: Option<Arc<DensityGrid>>,
-}
-
-/// A subproblem that failed while expanding a configuration.
-#[derive(Debug, Clone, Copy)]
-pub struct Failure {
-    pub object: usize,
-    pub z: Vec2,
-    pub reason: SubFailure,
 }
 
 /// One search, as the UI sees it.
@@ -183,34 +164,14 @@ impl Stepper {
             self.log.push(e.describe(&self.names));
             match e {
                 SearchEvent::NodeSelected { node, .. } => self.last_selected = Some(*node),
-                SearchEvent::SubgoalsProposed {
-                    node,
-                    object,
-                    raw,
-                    kept,
-                    density,
-                } => {
+                SearchEvent::SubgoalsProposed { node, proposal } => {
                     if let Some(p) = self.proposals.get_mut(*node) {
-                        p.push(Proposal {
-                            object: *object,
-                            raw: raw.clone(),
-                            kept: kept.clone(),
-                            density: density.clone(),
-                        });
+                        p.push(proposal.clone());
                     }
                 }
-                SearchEvent::SubproblemFailed {
-                    from,
-                    object,
-                    z,
-                    reason,
-                } => {
+                SearchEvent::SubproblemFailed { from, failure } => {
                     if let Some(f) = self.failures.get_mut(*from) {
-                        f.push(Failure {
-                            object: *object,
-                            z: *z,
-                            reason: *reason,
-                        });
+                        f.push(*failure);
                     }
                 }
                 _ => {}

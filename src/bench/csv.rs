@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use super::paper::PaperTable;
-use super::record::RunRecord;
+use super::runs::RunRecord;
 use super::summary::{cells, mean_std, median};
 
 fn field(s: &str) -> String {

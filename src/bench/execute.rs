@@ -6,8 +6,8 @@ use crate::plan::validate;
 use crate::search::{ForwardSearch, Status};
 
 use super::BenchError;
-use super::jobs::{Job, Scene, config_of};
-use super::record::{RunRecord, SCHEMA};
+use super::jobs::{Job, Scene};
+use super::runs::{RunRecord, SCHEMA};
 
 /// The machine a bench runs on, as recorded with every run.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -52,7 +52,7 @@ pub fn run_job(
     timeout: f64,
     machine: &Machine,
 ) -> Result<RunRecord, BenchError> {
-    let cfg = config_of(job.method)?;
+    let cfg = job.method.config();
     let t0 = Instant::now();
     let mut search = ForwardSearch::new(scene.puzzle.clone(), cfg, job.seed);
     let status = search

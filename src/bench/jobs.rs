@@ -6,7 +6,7 @@ use sha2::{Digest, Sha256};
 
 use crate::pcg::goal_occluded;
 use crate::puzzle::{self, Demos, Puzzle};
-use crate::search::{SearchConfig, TABLE1};
+use crate::search::Preset;
 
 use super::BenchError;
 use crate::seed::mix;
@@ -102,21 +102,19 @@ fn is_include(path: &Path) -> bool {
 }
 
 /// The methods a `--methods` value names: a comma-separated list of Table I names, or `all`.
-pub fn parse_methods(list: &str) -> Result<Vec<&'static str>, BenchError> {
+pub fn parse_methods(list: &str) -> Result<Vec<Preset>, BenchError> {
     if list == "all" {
-        return Ok(TABLE1.to_vec());
+        return Ok(Preset::ALL.to_vec());
     }
     let mut out = Vec::new();
     for m in list.split(',').map(str::trim).filter(|m| !m.is_empty()) {
-        let Some(&name) = TABLE1.iter().find(|&&t| t == m) else {
-            return Err(BenchError::Method(m.to_string()));
-        };
-        if !out.contains(&name) {
-            out.push(name);
+        let p: Preset = m.parse().map_err(BenchError::Method)?;
+        if !out.contains(&p) {
+            out.push(p);
         }
     }
     if out.is_empty() {
-        return Err(BenchError::Method(list.to_string()));
+        return Err(BenchError::Method(list.parse::<Preset>().unwrap_err()));
     }
     Ok(out)
 }
@@ -126,7 +124,7 @@ pub fn parse_methods(list: &str) -> Result<Vec<&'static str>, BenchError> {
 pub struct Job {
     /// Index into the bench's scenes.
     pub scene: usize,
-    pub method: &'static str,
+    pub method: Preset,
     pub run: u32,
     pub seed: u64,
 }
@@ -145,11 +143,11 @@ pub fn run_seed(bench_seed: u64, scene: &str, method: &str, run: u32) -> u64 {
 
 /// Every job of a bench, scene by scene, method by method, run by run. `hum-r` is left out
 /// for scenes without Hum subgoals (it has nothing to propose there).
-pub fn jobs(scenes: &[Scene], methods: &[&'static str], runs: u32, seed: u64) -> Vec<Job> {
+pub fn jobs(scenes: &[Scene], methods: &[Preset], runs: u32, seed: u64) -> Vec<Job> {
     let mut out = Vec::new();
     for (i, s) in scenes.iter().enumerate() {
         for &m in methods {
-            if m == "hum-r" && s.puzzle.hum_subgoals.is_empty() {
+            if m == Preset::HumR && s.puzzle.hum_subgoals.is_empty() {
                 continue;
             }
             for run in 0..runs {
@@ -157,7 +155,7 @@ pub fn jobs(scenes: &[Scene], methods: &[&'static str], runs: u32, seed: u64) ->
                     scene: i,
                     method: m,
                     run,
-                    seed: run_seed(seed, &s.name, m, run),
+                    seed: run_seed(seed, &s.name, m.name(), run),
                 });
             }
         }
@@ -183,11 +181,6 @@ pub fn parse_shard(s: &str) -> Result<(u64, u64), BenchError> {
     Ok((i, n))
 }
 
-/// The search configuration of a method name.
-pub fn config_of(method: &str) -> Result<SearchConfig, BenchError> {
-    SearchConfig::preset(method).ok_or_else(|| BenchError::Method(method.to_string()))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -201,7 +194,7 @@ mod tests {
         let jobs: Vec<Job> = (0..200)
             .map(|k| Job {
                 scene: 0,
-                method: "rnd-fpr",
+                method: Preset::RndFpr,
                 run: k,
                 seed: run_seed(3, "s", "rnd-fpr", k),
             })
@@ -220,7 +213,7 @@ mod tests {
         assert_eq!(parse_methods("all").unwrap().len(), 7);
         assert_eq!(
             parse_methods("mbts, rnd-fpr,mbts").unwrap(),
-            vec!["mbts", "rnd-fpr"]
+            vec![Preset::Mbts, Preset::RndFpr]
         );
         assert!(parse_methods("rnd").is_err());
         assert!(parse_methods("").is_err());

@@ -7,7 +7,7 @@ pub mod execute;
 pub mod jobs;
 pub mod paper;
 pub mod plots;
-pub mod record;
+pub mod runs;
 pub mod summary;
 pub mod table;
 
@@ -22,7 +22,7 @@ pub use jobs::{
     Job, Scene, jobs, load_scene, parse_methods, parse_shard, run_seed, scene_files, shard,
 };
 pub use paper::PaperTable;
-pub use record::{RunKey, RunLog, RunRecord, read_runs};
+pub use runs::{RunKey, RunLog, RunRecord, read_runs};
 
 /// The file a bench folder keeps its runs in.
 pub const RUNS_FILE: &str = "runs.jsonl";
@@ -41,17 +41,15 @@ pub enum BenchError {
     #[error(transparent)]
     Load(#[from] crate::puzzle::LoadError),
     #[error(transparent)]
-    Record(#[from] record::RecordError),
+    Runs(#[from] runs::RunsError),
     #[error("{path}:{line}: {message}")]
     Table {
         path: PathBuf,
         line: usize,
         message: String,
     },
-    #[error(
-        "unknown method {0:?}: use a comma-separated list of rnd-fpr, rnd-fp, rnd-fr, rnd-r, btl-fpr, hum-r, mbts, or all"
-    )]
-    Method(String),
+    #[error("{0}: use a comma-separated list of them, or all")]
+    Method(crate::search::UnknownName),
     #[error("bad shard {0:?}: expected I/N with 1 <= I <= N")]
     Shard(String),
     #[error("two scenes are named {0:?} ({1} and {2}): scene names (file stems) must be unique")]
@@ -71,7 +69,7 @@ pub enum BenchError {
 #[derive(Debug, Clone)]
 pub struct BenchSpec {
     pub scenes: Vec<Scene>,
-    pub methods: Vec<&'static str>,
+    pub methods: Vec<crate::search::Preset>,
     pub runs: u32,
     /// Time budget per run, seconds.
     pub timeout: f64,

@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::record::RunRecord;
+use super::runs::RunRecord;
 use super::summary::median;
 
 /// Where a TrueType font for the plots' text is looked for, after `$SUBGOAL_FONT`.

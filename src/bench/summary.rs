@@ -2,7 +2,7 @@
 
 use std::collections::{BTreeMap, HashSet};
 
-use super::record::{RunKey, RunRecord};
+use super::runs::{RunKey, RunRecord};
 
 /// Runs with distinct keys, in their first-seen order; later duplicates (the same run recorded
 /// twice, e.g. by overlapping shards) are dropped and counted.

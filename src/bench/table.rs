@@ -5,9 +5,9 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
 use super::paper::{PAPER_SUCCESS, PaperCell, PaperTable};
-use super::record::RunRecord;
+use super::runs::RunRecord;
 use super::summary::{CellStats, cells, mean_std, median, success_rates};
-use crate::search::TABLE1;
+use crate::search::Preset;
 
 /// Scenes above this count get no per-scene table in `table.md` (see `summary.csv`).
 pub const MAX_TABLE_SCENES: usize = 40;
@@ -96,15 +96,16 @@ fn pct(p: (usize, usize)) -> String {
 /// The methods present, in Table I order.
 pub fn methods(records: &[RunRecord]) -> Vec<String> {
     let present: BTreeSet<&str> = records.iter().map(|r| r.method.as_str()).collect();
-    let mut out: Vec<String> = TABLE1
+    let mut out: Vec<String> = Preset::ALL
         .iter()
-        .filter(|m| present.contains(*m))
-        .map(|m| m.to_string())
+        .map(|p| p.name())
+        .filter(|m| present.contains(m))
+        .map(str::to_string)
         .collect();
     out.extend(
         present
             .iter()
-            .filter(|m| !TABLE1.contains(m))
+            .filter(|m| m.parse::<Preset>().is_err())
             .map(|m| m.to_string()),
     );
     out

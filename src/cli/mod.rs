@@ -7,7 +7,7 @@ mod convert;
 mod edit;
 mod generate;
 mod interrupt;
-mod record;
+mod recording;
 mod render;
 mod replay;
 mod solve;

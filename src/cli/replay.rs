@@ -40,7 +40,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
 
 #[cfg(feature = "rerun")]
 fn record(p: &puzzle::Puzzle, plan: &Plan, out: &std::path::Path) -> anyhow::Result<()> {
-    let mut r = subgoal::record::Recorder::create(out, p, None)?;
+    let mut r = subgoal::recording::Recorder::create(out, p, None)?;
     r.plan(plan)?;
     r.close()?;
     Ok(())

@@ -20,8 +20,8 @@ pub struct Args {
     /// The puzzle (.toml or .g).
     puzzle: PathBuf,
     /// Where subgoals come from: rnd, btl, hum, or mbts for the baseline alone.
-    #[arg(long, default_value = "rnd", value_parser = ["rnd", "btl", "hum", "mbts"])]
-    method: String,
+    #[arg(long, value_enum, default_value_t = Method::Rnd)]
+    method: Method,
     /// Do not filter subgoal candidates by score.
     #[arg(long)]
     no_filter: bool,
@@ -38,8 +38,8 @@ pub struct Args {
     #[arg(long, default_value_t = 60.0)]
     timeout: f64,
     /// Motion planner: lattice (exact, scene-aligned) or rrt (RRT-Connect).
-    #[arg(long, default_value = "lattice", value_parser = ["lattice", "rrt"])]
-    planner: String,
+    #[arg(long, value_enum, default_value_t = Planner::Lattice)]
+    planner: Planner,
     /// A demonstration file with Hum subgoals for the scene (see docs/puzzle-format.md).
     #[arg(long)]
     demos: Option<PathBuf>,
@@ -56,33 +56,15 @@ pub struct Args {
 }
 
 /// The search configuration the flags describe.
-pub fn config(
-    method: &str,
-    no_filter: bool,
-    no_prio: bool,
-    no_reject: bool,
-    planner: &str,
-) -> SearchConfig {
+fn config(args: &Args) -> SearchConfig {
     let mut cfg = SearchConfig {
-        method: match method {
-            "btl" => Method::Btl,
-            "hum" => Method::Hum,
-            "mbts" => Method::Mbts,
-            _ => Method::Rnd,
-        },
-        filter: !no_filter,
-        prio: !no_prio,
-        reject: !no_reject,
+        method: args.method,
+        filter: !args.no_filter,
+        prio: !args.no_prio,
+        reject: !args.no_reject,
         ..SearchConfig::default()
     };
-    let p = if planner == "rrt" {
-        Planner::RrtConnect
-    } else {
-        Planner::Lattice
-    };
-    cfg.sub.motion.planner = p;
-    cfg.inner.sub.motion.planner = p;
-    cfg.mbts.sub.motion.planner = p;
+    cfg.sub.motion.planner = args.planner;
     cfg
 }
 
@@ -121,19 +103,13 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     if let Some(d) = &args.demos {
         subgoal::puzzle::Demos::load(d)?.apply(&mut p, d)?;
     }
-    let cfg = config(
-        &args.method,
-        args.no_filter,
-        args.no_prio,
-        args.no_reject,
-        &args.planner,
-    );
+    let cfg = config(&args);
     let name = cfg.name();
     let t0 = Instant::now();
     let method = cfg.method;
     let mut search = ForwardSearch::new(p.clone(), cfg, args.seed);
     let names: Vec<String> = p.objects.iter().map(|o| o.name.clone()).collect();
-    let mut recorder = super::record::start(args.rerun.as_deref(), &p, Some(method))?;
+    let mut recorder = super::recording::start(args.rerun.as_deref(), &p, Some(method))?;
     let deadline = t0 + Duration::from_secs_f64(args.timeout);
     search.set_deadline(Some(deadline));
     let interrupted = super::interrupt::flag();
@@ -149,11 +125,11 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                     e.describe(&names)
                 );
             }
-            super::record::event(&mut recorder, &e, search.nodes())?;
+            super::recording::event(&mut recorder, &e, search.nodes())?;
         }
     }
     let status = search.status().clone();
-    super::record::finish(&mut recorder, search.nodes(), &status)?;
+    super::recording::finish(&mut recorder, search.nodes(), &status)?;
     if interrupted.load(std::sync::atomic::Ordering::Relaxed) && status == Status::Running {
         eprintln!("interrupted");
         return Ok(super::interrupt::EXIT_INTERRUPTED);

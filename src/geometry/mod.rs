@@ -4,10 +4,12 @@
 //! [`COLLISION_TOLERANCE`]; touching, and penetration up to it, is allowed. Several benchmark
 //! scenes have gaps exactly as wide as the agent, so this number is part of the model.
 
+mod rounded_box;
 mod shape;
 mod sweep;
 mod world;
 
+pub use rounded_box::RoundedBox;
 pub use shape::{Convex, SignedDistance};
 pub use sweep::{LOCATE, SweepMinimum, part_minimum};
 pub use world::{Clearance, Grasp, Mover, Obstacle, World};

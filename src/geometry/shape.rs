@@ -10,7 +10,7 @@ use parry2d_f64::math::{Pose, Vec2};
 use parry2d_f64::query;
 use parry2d_f64::shape::{Ball, Cuboid, Segment, Shape};
 
-use crate::puzzle::RoundedBox;
+use super::RoundedBox;
 
 /// Half extents below this are treated as zero (the core degenerates to a segment or point).
 const DEGENERATE: f64 = 1e-12;

@@ -4,15 +4,15 @@
 use parry2d_f64::math::Vec2;
 
 use super::COLLISION_TOLERANCE;
+use super::RoundedBox;
 use super::shape::{Convex, SignedDistance};
-use crate::puzzle::Puzzle;
 
 /// What a query ran into.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Obstacle {
-    /// The wall with this index in [`Puzzle::walls`].
+    /// The wall with this index (the puzzle's walls, in order).
     Wall(usize),
-    /// The movable object with this index in [`Puzzle::objects`].
+    /// The movable object with this index (the puzzle's objects, in order).
     Object(usize),
     /// The agent's workspace limits.
     Limits,
@@ -64,27 +64,24 @@ pub struct World {
 }
 
 impl World {
-    /// Builds the shapes of `puzzle`. The puzzle need not be valid; queries on an invalid puzzle
-    /// return meaningless but finite-or-NaN numbers and never panic.
-    pub fn new(puzzle: &Puzzle) -> Self {
+    /// Builds the world of static `walls`, movable `objects` (their shapes at their start, the
+    /// index of each is its [`Obstacle::Object`] index) and an agent disk of `agent_radius`
+    /// meters confined to `limits` (`[x_min, x_max, y_min, y_max]`, meters). The shapes need not
+    /// be valid; queries on invalid ones return meaningless but finite-or-NaN numbers and never
+    /// panic. A puzzle's world is `World::new(&puzzle)`.
+    pub fn build<'a>(
+        walls: impl IntoIterator<Item = &'a RoundedBox>,
+        objects: impl IntoIterator<Item = &'a RoundedBox>,
+        agent_radius: f64,
+        limits: [f64; 4],
+    ) -> Self {
+        let walls: Vec<&RoundedBox> = walls.into_iter().collect();
         Self {
-            walls: puzzle
-                .walls
-                .iter()
-                .map(|w| Convex::rounded_box(&w.shape))
-                .collect(),
-            wall_centers: puzzle
-                .walls
-                .iter()
-                .map(|w| Vec2::from(w.shape.center))
-                .collect(),
-            objects: puzzle
-                .objects
-                .iter()
-                .map(|o| Convex::rounded_box(&o.shape))
-                .collect(),
-            agent: Convex::disk(puzzle.agent.radius),
-            limits: puzzle.agent.limits,
+            wall_centers: walls.iter().map(|w| Vec2::from(w.center)).collect(),
+            walls: walls.into_iter().map(Convex::rounded_box).collect(),
+            objects: objects.into_iter().map(Convex::rounded_box).collect(),
+            agent: Convex::disk(agent_radius),
+            limits,
         }
     }
 

@@ -21,13 +21,14 @@ use rand::Rng;
 
 use crate::geometry::{Mover, Vec2, World};
 
-/// Which motion planner to use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// Which motion planner to use; named `lattice` and `rrt` on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Planner {
     /// A* on scene-aligned lattices.
     #[default]
     Lattice,
     /// Bi-directional RRT.
+    #[value(name = "rrt")]
     RrtConnect,
 }
 

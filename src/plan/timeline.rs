@@ -1,21 +1,26 @@
 //! A plan as an animation: where the agent and every object are at a time, seconds.
 
+use crate::geometry::Vec2;
 use crate::plan::{Plan, Segment};
 use crate::puzzle::Puzzle;
+use crate::state::Pose;
 
 /// Agent speed of the animation, meters per second.
 pub const SPEED: f64 = 1.0;
 
-/// One frame of a plan's animation.
+/// One frame of a plan's animation: where everything is, `time` seconds from the start.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Frame {
     /// Seconds from the start.
     pub time: f64,
-    pub agent: [f64; 2],
-    /// Every object's center, in puzzle order.
-    pub objects: Vec<[f64; 2]>,
-    /// The object being carried.
-    pub carried: Option<usize>,
+    pub pose: Pose,
+}
+
+impl Frame {
+    /// The agent's center, meters.
+    pub fn agent(&self) -> [f64; 2] {
+        self.pose.agent()
+    }
 }
 
 /// Frames every `dt` seconds along the plan at [`SPEED`], plus one at each segment's end. The
@@ -25,12 +30,17 @@ pub fn frames(puzzle: &Puzzle, plan: &Plan, dt: f64) -> Vec<Frame> {
     let mut objects: Vec<[f64; 2]> = puzzle.objects.iter().map(|o| o.shape.center).collect();
     let mut agent = puzzle.agent.start;
     let mut t = 0.0;
-    let mut out = vec![Frame {
-        time: 0.0,
-        agent,
-        objects: objects.clone(),
-        carried: None,
-    }];
+    let frame = |time: f64, agent: [f64; 2], objects: &[[f64; 2]], carried: Option<usize>| Frame {
+        time,
+        pose: Pose {
+            state: crate::state::State {
+                agent: Vec2::from(agent),
+                objects: objects.iter().map(|&o| Vec2::from(o)).collect(),
+            },
+            carried,
+        },
+    };
+    let mut out = vec![frame(0.0, agent, &objects, None)];
     for seg in &plan.segments {
         let (path, carry) = match seg {
             Segment::Move { path } => (path, None),
@@ -51,17 +61,12 @@ pub fn frames(puzzle: &Puzzle, plan: &Plan, dt: f64) -> Vec<Frame> {
                     objects[i] = [agent[0] + g[0], agent[1] + g[1]];
                 }
                 t += len / SPEED / steps as f64;
-                out.push(Frame {
-                    time: t,
-                    agent,
-                    objects: objects.clone(),
-                    carried: carry.map(|c| c.0),
-                });
+                out.push(frame(t, agent, &objects, carry.map(|c| c.0)));
             }
         }
     }
     if let Some(last) = out.last_mut() {
-        last.carried = None;
+        last.pose.carried = None;
     }
     out
 }

@@ -13,7 +13,7 @@
 use std::fmt;
 
 use super::{Plan, Segment};
-use crate::geometry::{COLLISION_TOLERANCE, Grasp, Mover, Obstacle, Vec2, World};
+use crate::geometry::{COLLISION_TOLERANCE, Grasp, Mover, Vec2, World};
 use crate::puzzle::Puzzle;
 
 /// How far (meters) a segment may start from where the previous one ended, and an object from
@@ -131,14 +131,6 @@ pub struct PlanSummary {
 
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
-}
-
-fn name_of(p: &Puzzle, o: Obstacle) -> String {
-    match o {
-        Obstacle::Wall(i) => format!("wall '{}'", p.walls[i].name),
-        Obstacle::Object(i) => format!("object '{}'", p.objects[i].name),
-        Obstacle::Limits => "the workspace limits".into(),
-    }
 }
 
 /// Re-checks `plan` on `puzzle` (see the module docs). The puzzle should be valid.
@@ -270,7 +262,7 @@ pub fn validate_motion(puzzle: &Puzzle, plan: &Plan) -> Result<PlanSummary, Plan
                     Some(hit.at.to_array()),
                     PlanFailure::Collision {
                         mover: who,
-                        obstacle: name_of(puzzle, hit.obstacle),
+                        obstacle: puzzle.obstacle_name(hit.obstacle),
                         depth: -hit.distance,
                     },
                 ));

@@ -6,6 +6,7 @@ mod model;
 pub mod rai;
 mod toml_format;
 mod validate;
+mod world;
 
 pub use demos::Demos;
 pub use error::{LoadError, line_column};
@@ -14,7 +15,7 @@ pub use toml_format::{
     FORMAT_VERSION, GOAL_OBJECT_COLOR, OBJECT_COLOR, WALL_COLOR, draft_from_toml_str,
     from_toml_str, to_toml_string,
 };
-pub use validate::ModelError;
+pub use validate::{ModelError, ProblemKind, Subject};
 
 use std::path::Path;
 

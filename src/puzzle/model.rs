@@ -8,33 +8,7 @@ use serde::{Deserialize, Serialize};
 /// An RGB colour with components in `[0, 1]`.
 pub type Color = [f64; 3];
 
-/// A rectangle with rounded corners, the shape of every wall and movable object.
-///
-/// Invariants (checked by [`crate::puzzle::Puzzle::validate`]): `size` components are finite
-/// and positive, `0 <= radius <= min(size) / 2`, `center` and `angle` are finite.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct RoundedBox {
-    /// Center in world coordinates, meters.
-    pub center: [f64; 2],
-    /// Outer extents along the box's own x and y axes, including the corner rounding, meters.
-    pub size: [f64; 2],
-    /// Corner radius, meters.
-    pub radius: f64,
-    /// Orientation: counter-clockwise rotation of the box's x axis from the world x axis, radians.
-    pub angle: f64,
-}
-
-impl RoundedBox {
-    /// An axis-aligned rounded box.
-    pub fn axis_aligned(center: [f64; 2], size: [f64; 2], radius: f64) -> Self {
-        Self {
-            center,
-            size,
-            radius,
-            angle: 0.0,
-        }
-    }
-}
+pub use crate::geometry::RoundedBox;
 
 /// A static obstacle.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -1,9 +1,43 @@
 //! Semantic checks of a puzzle: what makes a model plannable.
+//!
+//! The checks run in three phases. Field checks (numbers finite, sizes positive, names unique,
+//! colours in range) come first: while one fails, the geometry may be meaningless, so it is the
+//! only problem reported. Past them, every model problem is reported: the goal object, the Hum
+//! subgoals' objects, and everything that starts in collision. Each problem has a
+//! [`ProblemKind`] and a [`Subject`], so that front ends act on it without reading its text.
 
 use std::collections::HashSet;
 
 use super::model::{Puzzle, RoundedBox};
-use crate::geometry::{COLLISION_TOLERANCE, Obstacle, Vec2, World};
+use crate::geometry::{COLLISION_TOLERANCE, Mover, Obstacle, Vec2, World};
+
+/// What kind of problem a [`ModelError`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ProblemKind {
+    /// A number, size, name or colour of a field is wrong.
+    Field,
+    /// Not exactly one object is the goal object.
+    GoalObject,
+    /// A Hum subgoal names no object of the puzzle.
+    HumObject,
+    /// Something starts in collision (penetration beyond [`COLLISION_TOLERANCE`]).
+    Collision,
+}
+
+/// The part of the puzzle a problem is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Subject {
+    /// The agent (its radius, start or limits).
+    Agent,
+    /// The goal region.
+    Goal,
+    /// The wall with this index.
+    Wall(usize),
+    /// The object with this index.
+    Object(usize),
+    /// The Hum subgoal with this index.
+    Hum(usize),
+}
 
 /// A puzzle that is not plannable, and the field at fault.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -12,12 +46,53 @@ pub struct ModelError {
     /// Path of the offending field, in the TOML format's terms, e.g. `walls[2].size`.
     pub field: String,
     pub message: String,
+    pub kind: ProblemKind,
+    /// What it is about, where that is one part of the puzzle (`None` for the set of objects).
+    pub subject: Option<Subject>,
 }
 
-fn err(field: impl Into<String>, message: impl Into<String>) -> ModelError {
+/// A model problem past the field checks.
+fn model_err(
+    kind: ProblemKind,
+    subject: Option<Subject>,
+    field: impl Into<String>,
+    message: impl Into<String>,
+) -> ModelError {
     ModelError {
         field: field.into(),
         message: message.into(),
+        kind,
+        subject,
+    }
+}
+
+/// A field problem; its subject follows from the field's path.
+fn err(field: impl Into<String>, message: impl Into<String>) -> ModelError {
+    let field = field.into();
+    let subject = subject_of_field(&field);
+    ModelError {
+        field,
+        message: message.into(),
+        kind: ProblemKind::Field,
+        subject,
+    }
+}
+
+/// The subject of a field path such as `walls[2].size` or `agent.start`.
+fn subject_of_field(field: &str) -> Option<Subject> {
+    let index = |prefix: &str| -> Option<usize> {
+        field.strip_prefix(prefix)?.split(']').next()?.parse().ok()
+    };
+    if field.starts_with("agent.") {
+        Some(Subject::Agent)
+    } else if field.starts_with("goal.") {
+        Some(Subject::Goal)
+    } else if let Some(i) = index("walls[") {
+        Some(Subject::Wall(i))
+    } else if let Some(i) = index("objects[") {
+        Some(Subject::Object(i))
+    } else {
+        index("hum[").map(Subject::Hum)
     }
 }
 
@@ -77,20 +152,79 @@ fn check_color(field: &str, c: [f64; 3]) -> Result<(), ModelError> {
     }
 }
 
-fn obstacle_name(p: &Puzzle, o: Obstacle) -> String {
-    match o {
-        Obstacle::Wall(i) => format!("wall '{}'", p.walls[i].name),
-        Obstacle::Object(i) => format!("object '{}'", p.objects[i].name),
-        Obstacle::Limits => "the workspace limits".to_string(),
-    }
-}
-
 impl Puzzle {
+    /// How people call an obstacle of this puzzle: `wall 'w1'`, `object 'cube'`, or the
+    /// workspace limits. An index out of range is named as such, never a panic.
+    pub fn obstacle_name(&self, o: Obstacle) -> String {
+        let name = |v: Option<&str>| v.unwrap_or("?").to_string();
+        match o {
+            Obstacle::Wall(i) => {
+                format!(
+                    "wall '{}'",
+                    name(self.walls.get(i).map(|w| w.name.as_str()))
+                )
+            }
+            Obstacle::Object(i) => format!(
+                "object '{}'",
+                name(self.objects.get(i).map(|o| o.name.as_str()))
+            ),
+            Obstacle::Limits => "the workspace limits".to_string(),
+        }
+    }
+
     /// Checks that the puzzle is plannable: numbers finite, sizes positive, names unique and
     /// non-empty, exactly one goal object, Hum subgoals naming existing objects, the agent start
     /// inside its limits, and nothing starting in collision (penetration beyond
-    /// [`COLLISION_TOLERANCE`]). The first problem found is returned.
+    /// [`COLLISION_TOLERANCE`]). The first of [`Puzzle::problems`] is returned.
     pub fn validate(&self) -> Result<(), ModelError> {
+        match self.problems().into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+
+    /// Every problem that keeps the puzzle from being planned, in the order of the checks: a
+    /// field problem alone (the first found; the shapes may be meaningless while it stands),
+    /// else the goal object, every Hum subgoal naming no object, and everything that starts in
+    /// collision (each overlapping pair of objects once). Empty for a plannable puzzle.
+    pub fn problems(&self) -> Vec<ModelError> {
+        if let Err(e) = self.check_fields() {
+            return vec![e];
+        }
+        let mut out = Vec::new();
+        match self.objects.iter().filter(|o| o.goal).count() {
+            1 => {}
+            0 => out.push(model_err(
+                ProblemKind::GoalObject,
+                None,
+                "objects",
+                "no goal object: mark exactly one object with goal = true",
+            )),
+            n => out.push(model_err(
+                ProblemKind::GoalObject,
+                None,
+                "objects",
+                format!("{n} goal objects: exactly one is allowed"),
+            )),
+        }
+        for (i, h) in self.hum_subgoals.iter().enumerate() {
+            if let Some(name) = &h.object
+                && self.object_index(name).is_none()
+            {
+                out.push(model_err(
+                    ProblemKind::HumObject,
+                    Some(Subject::Hum(i)),
+                    format!("hum[{i}].object"),
+                    format!("no object named '{name}'"),
+                ));
+            }
+        }
+        self.start_collisions(&mut out);
+        out
+    }
+
+    /// The field checks, in order; the first failure.
+    fn check_fields(&self) -> Result<(), ModelError> {
         let a = &self.agent;
         if !a.radius.is_finite() || a.radius <= 0.0 {
             return Err(err(
@@ -131,68 +265,51 @@ impl Puzzle {
             check_box(&f, &o.shape)?;
             check_color(&format!("{f}.color"), o.color)?;
         }
-        match self.objects.iter().filter(|o| o.goal).count() {
-            1 => {}
-            0 => {
-                return Err(err(
-                    "objects",
-                    "no goal object: mark exactly one object with goal = true",
-                ));
-            }
-            n => {
-                return Err(err(
-                    "objects",
-                    format!("{n} goal objects: exactly one is allowed"),
-                ));
-            }
-        }
         for (i, h) in self.hum_subgoals.iter().enumerate() {
             finite2(&format!("hum[{i}].position"), h.position)?;
-            if let Some(name) = &h.object
-                && self.object_index(name).is_none()
-            {
-                return Err(err(
-                    format!("hum[{i}].object"),
-                    format!("no object named '{name}'"),
-                ));
-            }
         }
-        self.check_start_collisions()
+        Ok(())
     }
 
-    fn check_start_collisions(&self) -> Result<(), ModelError> {
+    /// Everything that starts in collision, added to `out`.
+    fn start_collisions(&self, out: &mut Vec<ModelError>) {
         let world = World::new(self);
         let objects: Vec<Vec2> = self
             .objects
             .iter()
             .map(|o| Vec2::from(o.shape.center))
             .collect();
-        if let Some(hit) = world.collision(
-            &objects,
-            crate::geometry::Mover::Free,
-            Vec2::from(self.agent.start),
-        ) {
-            return Err(err(
+        if let Some(hit) = world.collision(&objects, Mover::Free, Vec2::from(self.agent.start)) {
+            out.push(model_err(
+                ProblemKind::Collision,
+                Some(Subject::Agent),
                 "agent.start",
                 format!(
                     "the agent starts in collision with {} (penetration beyond {COLLISION_TOLERANCE} m)",
-                    obstacle_name(self, hit)
+                    self.obstacle_name(hit)
                 ),
             ));
         }
         for i in 0..self.objects.len() {
-            if let Some(hit) = world.object_collision(&objects, i) {
-                return Err(err(
-                    format!("objects[{i}].center"),
-                    format!(
-                        "object '{}' starts in collision with {} (penetration beyond {COLLISION_TOLERANCE} m)",
-                        self.objects[i].name,
-                        obstacle_name(self, hit)
-                    ),
-                ));
+            let Some(hit) = world.object_collision(&objects, i) else {
+                continue;
+            };
+            // Each overlapping pair of objects once: the earlier object reported it.
+            if matches!(hit, Obstacle::Object(j) if j < i && world.object_collision(&objects, j) == Some(Obstacle::Object(i)))
+            {
+                continue;
             }
+            out.push(model_err(
+                ProblemKind::Collision,
+                Some(Subject::Object(i)),
+                format!("objects[{i}].center"),
+                format!(
+                    "object '{}' starts in collision with {} (penetration beyond {COLLISION_TOLERANCE} m)",
+                    self.objects[i].name,
+                    self.obstacle_name(hit)
+                ),
+            ));
         }
-        Ok(())
     }
 }
 

@@ -3,9 +3,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-/// An RGBA color in gamma space (sRGB values, as the puzzle files store them), straight
-/// alpha, components in `[0, 1]`.
-pub type Rgba = [f32; 4];
+pub use crate::palette::Rgba;
 
 /// One instance of the shape shader (`shaders/shapes.wgsl`), laid out as its vertex buffer.
 ///

@@ -11,11 +11,11 @@ mod pipeline;
 pub mod scene;
 mod view;
 
+pub use crate::state::Pose;
 pub use instance::{Instance, Rgba, polyline, rgba};
 pub use offscreen::Offscreen;
 pub use picture::{GifOptions, plan_frames, still, write_gif, write_png};
 pub use pipeline::{SHAPES_WGSL, ShapeRenderer};
-pub use scene::Pose;
 pub use view::{MAX_ZOOM, MIN_ZOOM, View, ViewUniform};
 
 /// What can go wrong while rendering.

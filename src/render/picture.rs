@@ -8,10 +8,11 @@ use image::{Delay, RgbaImage};
 use super::RenderError;
 use super::instance::Instance;
 use super::offscreen::Offscreen;
-use super::scene::{self, PLAN_PATH, Pose};
+use super::scene::{self, PLAN_PATH};
 use super::view::View;
 use crate::plan::{Plan, timeline};
 use crate::puzzle::Puzzle;
+use crate::state::Pose;
 
 /// Margin around the scene in pictures, pixels.
 const MARGIN: f64 = 12.0;
@@ -40,8 +41,10 @@ pub fn still(
         None => (Pose::start(p), Vec::new()),
         Some(plan) => {
             let frames = timeline::frames(p, plan, 0.05);
-            let trace: Vec<[f64; 2]> = frames.iter().map(|f| f.agent).collect();
-            let pose = frames.last().map_or_else(|| Pose::start(p), Pose::of_frame);
+            let trace: Vec<[f64; 2]> = frames.iter().map(|f| f.agent()).collect();
+            let pose = frames
+                .last()
+                .map_or_else(|| Pose::start(p), |f| f.pose.clone());
             (pose, trace)
         }
     };
@@ -87,9 +90,9 @@ pub fn plan_frames(p: &Puzzle, plan: &Plan, o: &GifOptions) -> Vec<(Pose, Vec<[f
     let mut out = Vec::with_capacity(frames.len());
     let mut next = 0.0;
     for (k, f) in frames.iter().enumerate() {
-        trace.push(f.agent);
+        trace.push(f.agent());
         if f.time + 1e-9 >= next || k + 1 == frames.len() {
-            out.push((Pose::of_frame(f), trace.clone()));
+            out.push((f.pose.clone(), trace.clone()));
             next = f.time + speed / fps;
         }
     }

@@ -1,78 +1,15 @@
-//! What a puzzle looks like: the palette and the shapes of a scene, a configuration of it, and
+//! What a puzzle looks like: the shapes of a scene (in the colours of [`crate::palette`]), a configuration of it, and
 //! the search overlays (paths, candidate points, the Btl paths density).
 
-use super::instance::{Instance, Rgba, polyline, rgba};
+use super::instance::{Instance, polyline, rgba};
 use crate::puzzle::Puzzle;
+use crate::state::Pose;
 use crate::subgoals::DensityGrid;
 
-/// Background of the canvas and of rendered images.
-pub const BACKGROUND: Rgba = [0.965, 0.961, 0.945, 1.0];
-/// Goal region fill and outline.
-pub const GOAL_FILL: Rgba = [0.30, 0.75, 0.35, 0.28];
-pub const GOAL_EDGE: Rgba = [0.16, 0.55, 0.22, 1.0];
-/// The agent disk.
-pub const AGENT: Rgba = [0.10, 0.62, 0.66, 1.0];
-/// Outlines of objects and the agent.
-pub const EDGE: Rgba = [0.12, 0.12, 0.14, 1.0];
-/// The carried object's outline.
-pub const CARRIED: Rgba = [1.0, 0.80, 0.0, 1.0];
-/// Hum subgoal markers.
-pub const HUM: Rgba = [0.93, 0.45, 0.10, 1.0];
-/// A found plan's agent path.
-pub const PLAN_PATH: Rgba = [0.55, 0.70, 0.95, 1.0];
-/// Solved subproblems' carry paths and approach paths.
-pub const CARRY_PATH: Rgba = [0.90, 0.45, 0.25, 1.0];
-pub const APPROACH_PATH: Rgba = [0.62, 0.62, 0.66, 1.0];
-/// Every edge of the search tree (its carry paths), faint.
-pub const TREE_EDGE: Rgba = [0.96, 0.84, 0.78, 1.0];
-/// Raw and kept subgoal candidates, failed subproblems' targets.
-pub const RAW_CANDIDATE: Rgba = [0.45, 0.45, 0.80, 0.8];
-pub const KEPT_CANDIDATE: Rgba = [0.0, 0.70, 0.45, 1.0];
-pub const FAILED: Rgba = [0.85, 0.10, 0.10, 1.0];
-/// Validation problems marked on the canvas.
-pub const PROBLEM: Rgba = [0.90, 0.05, 0.05, 0.9];
+pub use crate::palette::*;
 
 /// Radius of a Hum subgoal marker, meters.
 pub const HUM_RADIUS: f64 = 0.045;
-
-/// Where things are: the agent, every object (puzzle order), and the object being carried.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Pose {
-    /// The agent's center, meters.
-    pub agent: [f64; 2],
-    /// Every object's center, meters.
-    pub objects: Vec<[f64; 2]>,
-    pub carried: Option<usize>,
-}
-
-impl Pose {
-    /// The puzzle's start.
-    pub fn start(p: &Puzzle) -> Self {
-        Self {
-            agent: p.agent.start,
-            objects: p.objects.iter().map(|o| o.shape.center).collect(),
-            carried: None,
-        }
-    }
-
-    /// A frame of a plan's animation.
-    pub fn of_frame(f: &crate::plan::timeline::Frame) -> Self {
-        Self {
-            agent: f.agent,
-            objects: f.objects.clone(),
-            carried: f.carried,
-        }
-    }
-
-    /// A search configuration.
-    pub fn of_state(s: &crate::state::State) -> Self {
-        Self {
-            agent: [s.agent.x, s.agent.y],
-            objects: s.objects.iter().map(|v| [v.x, v.y]).collect(),
-            carried: None,
-        }
-    }
-}
 
 /// The shapes of a puzzle in pose `pose` (the start if `None`), bottom to top: goal region,
 /// walls, objects, Hum markers, agent. `m_per_px` is the size of one pixel in meters, so that
@@ -93,9 +30,7 @@ pub fn puzzle(p: &Puzzle, pose: Option<&Pose>, m_per_px: f64) -> Vec<Instance> {
     }
     for (i, o) in p.objects.iter().enumerate() {
         let s = &o.shape;
-        let center = pose
-            .and_then(|q| q.objects.get(i).copied())
-            .unwrap_or(s.center);
+        let center = pose.and_then(|q| q.object(i)).unwrap_or(s.center);
         let carried = pose.and_then(|q| q.carried) == Some(i);
         let (edge, width) = if carried {
             (CARRIED, 4.0 * line)
@@ -117,7 +52,7 @@ pub fn puzzle(p: &Puzzle, pose: Option<&Pose>, m_per_px: f64) -> Vec<Instance> {
                 .outlined(EDGE, line),
         );
     }
-    let agent = pose.map_or(p.agent.start, |q| q.agent);
+    let agent = pose.map_or(p.agent.start, Pose::agent);
     out.push(
         Instance::disk(agent, p.agent.radius)
             .filled(AGENT)
@@ -173,12 +108,8 @@ pub fn density(d: &DensityGrid) -> Vec<Instance> {
                 let c = d.center(i, j);
                 let f = (v / max).sqrt() as f32;
                 out.push(
-                    Instance::rounded_box([c.x, c.y], [d.cell, d.cell], 0.0, 0.0).filled([
-                        f,
-                        0.3 * (1.0 - f),
-                        1.0 - f,
-                        0.06 + 0.64 * f,
-                    ]),
+                    Instance::rounded_box([c.x, c.y], [d.cell, d.cell], 0.0, 0.0)
+                        .filled(crate::palette::density(f)),
                 );
             }
         }

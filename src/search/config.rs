@@ -1,11 +1,14 @@
 //! The options of the forward search: the seven configurations of the paper's Table I are
-//! presets of one [`SearchConfig`].
+//! presets ([`Preset`]) of one [`SearchConfig`].
+
+use std::fmt;
+use std::str::FromStr;
 
 use crate::lgp::SolveConfig;
 use crate::subproblem::SubSolveConfig;
 
 /// Where subgoal candidates come from, or the baseline alone.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, clap::ValueEnum)]
 pub enum Method {
     /// Random positions.
     Rnd,
@@ -26,6 +29,143 @@ impl Method {
             Method::Hum => "hum",
             Method::Mbts => "mbts",
         }
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Method {
+    type Err = UnknownName;
+    fn from_str(s: &str) -> Result<Self, UnknownName> {
+        <Method as clap::ValueEnum>::from_str(s, false).map_err(|_| UnknownName {
+            kind: "method",
+            name: s.to_string(),
+            known: "rnd, btl, hum, mbts".to_string(),
+        })
+    }
+}
+
+/// A name that is not one of the known methods or presets; says which are.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown {kind} '{name}': expected one of {known}")]
+pub struct UnknownName {
+    /// What was named: `method` or `configuration`.
+    pub kind: &'static str,
+    pub name: String,
+    /// The known names, comma-separated.
+    pub known: String,
+}
+
+/// The seven configurations of the paper's Table I, in its column order. Their names (`rnd-fpr`
+/// ...) are the method followed by the switches that are on: F(ilter), P(rio), R(eject).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, clap::ValueEnum)]
+pub enum Preset {
+    /// Rnd+FPR, the default.
+    #[value(name = "rnd-fpr")]
+    RndFpr,
+    /// Rnd+FP: no rejection.
+    #[value(name = "rnd-fp")]
+    RndFp,
+    /// Rnd+FR: no prioritisation.
+    #[value(name = "rnd-fr")]
+    RndFr,
+    /// Rnd+R: neither filter nor prioritisation.
+    #[value(name = "rnd-r")]
+    RndR,
+    /// Btl+FPR.
+    #[value(name = "btl-fpr")]
+    BtlFpr,
+    /// Hum+R.
+    #[value(name = "hum-r")]
+    HumR,
+    /// The MBTS-style baseline alone.
+    #[value(name = "mbts")]
+    Mbts,
+}
+
+impl Preset {
+    /// Every preset, in Table I's column order.
+    pub const ALL: [Preset; 7] = [
+        Preset::RndFpr,
+        Preset::RndFp,
+        Preset::RndFr,
+        Preset::RndR,
+        Preset::BtlFpr,
+        Preset::HumR,
+        Preset::Mbts,
+    ];
+
+    /// The Table I name, e.g. `rnd-fpr`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::RndFpr => "rnd-fpr",
+            Preset::RndFp => "rnd-fp",
+            Preset::RndFr => "rnd-fr",
+            Preset::RndR => "rnd-r",
+            Preset::BtlFpr => "btl-fpr",
+            Preset::HumR => "hum-r",
+            Preset::Mbts => "mbts",
+        }
+    }
+
+    /// The method and the switches Filter, Prio, Reject.
+    fn switches(self) -> (Method, bool, bool, bool) {
+        match self {
+            Preset::RndFpr => (Method::Rnd, true, true, true),
+            Preset::RndFp => (Method::Rnd, true, true, false),
+            Preset::RndFr => (Method::Rnd, true, false, true),
+            Preset::RndR => (Method::Rnd, false, false, true),
+            Preset::BtlFpr => (Method::Btl, true, true, true),
+            Preset::HumR => (Method::Hum, false, false, true),
+            Preset::Mbts => (Method::Mbts, false, false, false),
+        }
+    }
+
+    /// The search configuration: the defaults with this preset's method and switches.
+    pub fn config(self) -> SearchConfig {
+        let (method, filter, prio, reject) = self.switches();
+        SearchConfig {
+            method,
+            filter,
+            prio,
+            reject,
+            ..SearchConfig::default()
+        }
+    }
+
+    /// The preset whose method and switches `cfg` has, if any (the baseline ignores the
+    /// switches).
+    pub fn of(cfg: &SearchConfig) -> Option<Preset> {
+        Preset::ALL.into_iter().find(|p| {
+            let (method, filter, prio, reject) = p.switches();
+            method == cfg.method
+                && (method == Method::Mbts
+                    || (filter, prio, reject) == (cfg.filter, cfg.prio, cfg.reject))
+        })
+    }
+}
+
+impl fmt::Display for Preset {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Preset {
+    type Err = UnknownName;
+    fn from_str(s: &str) -> Result<Self, UnknownName> {
+        Preset::ALL
+            .into_iter()
+            .find(|p| p.name() == s)
+            .ok_or_else(|| UnknownName {
+                kind: "configuration",
+                name: s.to_string(),
+                known: Preset::ALL.map(Preset::name).join(", "),
+            })
     }
 }
 
@@ -56,10 +196,11 @@ pub struct SearchConfig {
     pub reject_cell: f64,
     /// The inner solver P(x, g) of every selected configuration.
     pub inner: SolveConfig,
-    /// The subproblem solver.
-    pub sub: SubSolveConfig,
-    /// The baseline's own settings (method Mbts).
+    /// The baseline's own skeleton search (method Mbts).
     pub mbts: SolveConfig,
+    /// Every subproblem's settings, the motion planner among them (`sub.motion`), shared by the
+    /// subproblems of Alg. 1, of the inner solver and of the baseline.
+    pub sub: SubSolveConfig,
 }
 
 impl Default for SearchConfig {
@@ -78,46 +219,16 @@ impl Default for SearchConfig {
             inner: SolveConfig {
                 max_depth: 2,
                 attempts: 1,
-                sub: SubSolveConfig::default(),
             },
-            sub: SubSolveConfig::default(),
             mbts: SolveConfig::default(),
+            sub: SubSolveConfig::default(),
         }
     }
 }
 
-/// The names of the seven configurations of Table I, in its column order.
-pub const TABLE1: [&str; 7] = [
-    "rnd-fpr", "rnd-fp", "rnd-fr", "rnd-r", "btl-fpr", "hum-r", "mbts",
-];
-
 impl SearchConfig {
-    /// A configuration of Table I by name (see [`TABLE1`]).
-    pub fn preset(name: &str) -> Option<Self> {
-        let (method, flags) = match name.split_once('-') {
-            Some((m, f)) => (m, f),
-            None => (name, ""),
-        };
-        let method = match method {
-            "rnd" => Method::Rnd,
-            "btl" => Method::Btl,
-            "hum" => Method::Hum,
-            "mbts" if flags.is_empty() => Method::Mbts,
-            _ => return None,
-        };
-        if !flags.chars().all(|c| "fpr".contains(c)) {
-            return None;
-        }
-        Some(Self {
-            method,
-            filter: flags.contains('f'),
-            prio: flags.contains('p'),
-            reject: flags.contains('r'),
-            ..Self::default()
-        })
-    }
-
-    /// The Table I name of this configuration's switches, e.g. `rnd-fpr`.
+    /// The name of this configuration's method and switches, e.g. `rnd-fpr` (the preset's name
+    /// where it is one; `btl-r` for Btl without Filter and Prio; `mbts` for the baseline).
     pub fn name(&self) -> String {
         if self.method == Method::Mbts {
             return "mbts".into();
@@ -133,5 +244,45 @@ impl SearchConfig {
         } else {
             format!("{}-{flags}", self.method.name())
         }
+    }
+}
+
+impl From<Preset> for SearchConfig {
+    fn from(p: Preset) -> Self {
+        p.config()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn preset_names_round_trip_and_match_their_switches() {
+        for p in Preset::ALL {
+            assert_eq!(p.to_string().parse::<Preset>(), Ok(p));
+            assert_eq!(p.config().name(), p.name());
+            assert_eq!(Preset::of(&p.config()), Some(p));
+        }
+    }
+
+    #[test]
+    fn unknown_names_are_errors_that_list_the_known_ones() {
+        let e = "rnd-x".parse::<Preset>().unwrap_err();
+        assert!(e.to_string().contains("rnd-fpr, rnd-fp"), "{e}");
+        assert!("Rnd".parse::<Method>().is_err());
+        assert_eq!("btl".parse::<Method>(), Ok(Method::Btl));
+    }
+
+    #[test]
+    fn switches_outside_table1_name_no_preset() {
+        let cfg = SearchConfig {
+            method: Method::Btl,
+            filter: false,
+            prio: false,
+            ..SearchConfig::default()
+        };
+        assert_eq!(cfg.name(), "btl-r");
+        assert_eq!(Preset::of(&cfg), None);
     }
 }

@@ -9,6 +9,24 @@ use crate::plan::Plan;
 use crate::subgoals::DensityGrid;
 use crate::subproblem::{PickPlace, SubFailure};
 
+/// Subgoal candidates for one object: all generated, and those kept (filtered and sampled, the
+/// trivial subgoal last). Btl also reports the paths density it sampled from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Proposal {
+    pub object: usize,
+    pub raw: Vec<Vec2>,
+    pub kept: Vec<Vec2>,
+    pub density: Option<Arc<DensityGrid>>,
+}
+
+/// A subproblem that failed: putting `object` at `z`, and why.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Failure {
+    pub object: usize,
+    pub z: Vec2,
+    pub reason: SubFailure,
+}
+
 /// One event of the forward search. Node indices refer to [`super::ForwardSearch::nodes`].
 #[derive(Debug, Clone, PartialEq)]
 pub enum SearchEvent {
@@ -25,15 +43,8 @@ pub enum SearchEvent {
     },
     /// `reachable(x, o)` said the agent cannot get to an object.
     Unreachable { node: usize, object: usize },
-    /// Subgoal candidates for an object: all generated, and those kept (filtered and sampled,
-    /// the trivial subgoal last). Btl also reports the paths density it sampled from.
-    SubgoalsProposed {
-        node: usize,
-        object: usize,
-        raw: Vec<Vec2>,
-        kept: Vec<Vec2>,
-        density: Option<Arc<DensityGrid>>,
-    },
+    /// Subgoal candidates for an object of a configuration.
+    SubgoalsProposed { node: usize, proposal: Proposal },
     /// A subproblem was solved and gave a new configuration.
     SubproblemSolved {
         from: usize,
@@ -42,13 +53,8 @@ pub enum SearchEvent {
         z: Vec2,
         step: PickPlace,
     },
-    /// A subproblem failed.
-    SubproblemFailed {
-        from: usize,
-        object: usize,
-        z: Vec2,
-        reason: SubFailure,
-    },
+    /// A subproblem from a configuration failed.
+    SubproblemFailed { from: usize, failure: Failure },
     /// A solved subproblem's configuration was rejected as too similar to others.
     Rejected { from: usize, object: usize, z: Vec2 },
     /// The search found a plan; it passed the validator.
@@ -84,10 +90,9 @@ impl SearchEvent {
             }
             SearchEvent::SubgoalsProposed {
                 node,
-                object,
-                raw,
-                kept,
-                ..
+                proposal: Proposal {
+                    object, raw, kept, ..
+                },
             } => {
                 let k: Vec<String> = kept.iter().map(xy).collect();
                 format!(
@@ -107,9 +112,7 @@ impl SearchEvent {
             } => format!("x{from}: {} to {} solved -> x{to}", name(object), xy(z)),
             SearchEvent::SubproblemFailed {
                 from,
-                object,
-                z,
-                reason,
+                failure: Failure { object, z, reason },
             } => format!("x{from}: {} to {} failed: {reason}", name(object), xy(z)),
             SearchEvent::Rejected { from, object, z } => {
                 format!("x{from}: {} to {} rejected as similar", name(object), xy(z))

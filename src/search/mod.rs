@@ -2,37 +2,40 @@
 //!
 //! The list L of configurations grows from x0. Each [`ForwardSearch::step`] is one iteration of
 //! the main loop: `select_node`, try the original problem P(x, g) from it, and for every object
-//! the agent can reach, propose subgoals and solve the pick-place subproblems towards them,
-//! adding the configurations they end in (unless `rej` rejects them). Every step reports what
-//! happened as [`SearchEvent`]s; one seeded RNG drives all randomness.
+//! the agent can reach, propose subgoals and solve the pick-place subproblems towards them
+//! ([`ForwardSearch`]'s `expand`), adding the configurations they end in (unless `rej` rejects
+//! them). Every step reports what happened as [`SearchEvent`]s; one seeded RNG drives all
+//! randomness.
+//!
+//! A search is an immutable context (the [`Task`] and the [`SearchConfig`]) and mutable state
+//! (the RNG, the tree of configurations, the counters, the status), kept apart so that every
+//! call borrows each disjointly.
 
 mod config;
+mod context;
 mod events;
 mod reject;
-mod score;
+mod tree;
 
-pub use config::{Method, SearchConfig, TABLE1};
-pub use events::SearchEvent;
+pub use config::{Method, Preset, SearchConfig, UnknownName};
+pub use events::{Failure, Proposal, SearchEvent};
 pub use reject::{MAX_SIMILAR, similarity_key};
-pub use score::score;
 
-use std::collections::HashMap;
-use std::sync::Arc;
 use std::time::Instant;
 
-use rand::seq::{IndexedRandom, SliceRandom};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::geometry::{Mover, Vec2, World};
+use crate::geometry::{Mover, Vec2};
 use crate::keyframes::Place;
-use crate::lgp::Solver;
-use crate::motion::{CSpace, LatticeConfig, lattice_path};
+use crate::motion::CSpace;
 use crate::plan::{Plan, validate};
 use crate::puzzle::Puzzle;
 use crate::state::State;
-use crate::subgoals;
-use crate::subproblem::{PickPlace, SubStats, sub_solve_in, to_plan};
+use crate::subproblem::{PickPlace, SubStats, Subgoal, sub_solve_in, to_plan};
+use crate::task::Task;
+use context::Context;
+use tree::Tree;
 
 /// How many times a configuration may be expanded.
 pub const MAX_VISITS: u32 = 2;
@@ -40,9 +43,6 @@ pub const MAX_VISITS: u32 = 2;
 pub const NUDGE_STEPS: [f64; 7] = [-0.1, -0.05, -0.025, 0.0, 0.025, 0.05, 0.1];
 /// Restarts of the baseline alone before it gives up (each is a full skeleton search).
 pub const MBTS_RESTARTS: usize = 25;
-
-/// Raw subgoal candidates, the kept ones, and the Btl density they came from.
-type Proposal = (Vec<Vec2>, Vec<Vec2>, Option<Arc<subgoals::DensityGrid>>);
 
 /// A configuration in the list L.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,14 +85,9 @@ pub struct Counts {
 
 /// The forward subproblem search on one puzzle.
 pub struct ForwardSearch {
-    puzzle: Puzzle,
-    world: World,
-    cfg: SearchConfig,
+    ctx: Context,
     rng: ChaCha8Rng,
-    goal_object: usize,
-    bounds: [f64; 4],
-    nodes: Vec<Node>,
-    similar: HashMap<Vec<(i64, i64)>, usize>,
+    tree: Tree,
     status: Status,
     counts: Counts,
     deadline: Option<Instant>,
@@ -102,41 +97,30 @@ impl ForwardSearch {
     /// A search from the puzzle's start with the given configuration and seed. The puzzle must
     /// be valid (see [`Puzzle::validate`]); one with no goal object is exhausted at once.
     pub fn new(puzzle: Puzzle, cfg: SearchConfig, seed: u64) -> Self {
-        let world = World::new(&puzzle);
-        let x0 = State::start(&puzzle);
-        let goal_object = puzzle.goal_object().unwrap_or(0);
-        let bounds = puzzle.bounds();
-        let mut s = Self {
-            world,
-            cfg,
-            rng: ChaCha8Rng::seed_from_u64(seed),
-            goal_object,
-            bounds,
-            nodes: Vec::new(),
-            similar: HashMap::new(),
-            status: if puzzle.goal_object().is_some() {
-                Status::Running
-            } else {
-                Status::Exhausted
-            },
-            counts: Counts::default(),
-            deadline: None,
-            puzzle,
-        };
+        let task = Task::new(puzzle);
+        let x0 = task.start();
+        let mut tree = Tree::default();
+        tree.note_similar(&x0, cfg.reject_cell);
         // A puzzle without a goal object is exhausted from the start and never scored.
-        let score = if x0.objects.len() > goal_object {
-            s.score_of(&x0)
+        let (status, score) = if task.has_goal_object() {
+            (Status::Running, task.score(&x0))
         } else {
-            0.0
+            (Status::Exhausted, 0.0)
         };
-        s.note_similar(&x0);
-        s.nodes.push(Node {
+        tree.nodes.push(Node {
             state: x0,
             parent: None,
             score,
             visits: 0,
         });
-        s
+        Self {
+            ctx: Context { task, cfg },
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            tree,
+            status,
+            counts: Counts::default(),
+            deadline: None,
+        }
     }
 
     /// Stop work inside a step once this instant has passed; [`ForwardSearch::step`] then returns
@@ -150,7 +134,7 @@ impl ForwardSearch {
     }
 
     pub fn nodes(&self) -> &[Node] {
-        &self.nodes
+        &self.tree.nodes
     }
 
     pub fn counts(&self) -> Counts {
@@ -158,166 +142,29 @@ impl ForwardSearch {
     }
 
     pub fn puzzle(&self) -> &Puzzle {
-        &self.puzzle
+        self.ctx.task.puzzle()
+    }
+
+    /// The task the search plans on.
+    pub fn task(&self) -> &Task {
+        &self.ctx.task
     }
 
     pub fn config(&self) -> &SearchConfig {
-        &self.cfg
+        &self.ctx.cfg
     }
 
     fn late(&self) -> bool {
         self.deadline.is_some_and(|d| Instant::now() >= d)
     }
 
-    fn score_of(&self, x: &State) -> f64 {
-        score(&self.world, &self.puzzle.goal, self.goal_object, x)
-    }
-
-    fn note_similar(&mut self, x: &State) -> usize {
-        let c = self
-            .similar
-            .entry(similarity_key(x, self.cfg.reject_cell))
-            .or_insert(0);
-        *c += 1;
-        *c
-    }
-
-    fn solver(&self) -> Solver<'_> {
-        Solver {
-            world: &self.world,
-            goal: self.puzzle.goal,
-            goal_object: self.goal_object,
-            bounds: self.bounds,
-        }
-    }
-
-    /// `select_node`: among the configurations tried least often (and fewer than twice), the best
-    /// scoring (Prio; ties to the goal object nearer the goal) or a random one.
-    fn select_node(&mut self) -> Option<usize> {
-        let least = self
-            .nodes
-            .iter()
-            .map(|n| n.visits)
-            .filter(|v| *v < MAX_VISITS)
-            .min()?;
-        let open: Vec<usize> = (0..self.nodes.len())
-            .filter(|&i| self.nodes[i].visits == least)
-            .collect();
-        if self.cfg.prio {
-            // s(x) has few levels: ties go to the goal object nearer the goal, then to the older
-            // configuration.
-            let g = Vec2::from(self.puzzle.goal.center);
-            let dist = |i: usize| (self.nodes[i].state.objects[self.goal_object] - g).length();
-            open.iter().copied().max_by(|&a, &b| {
-                self.nodes[a]
-                    .score
-                    .total_cmp(&self.nodes[b].score)
-                    .then(dist(b).total_cmp(&dist(a)))
-                    .then(b.cmp(&a))
-            })
-        } else {
-            open.choose(&mut self.rng).copied()
-        }
-    }
-
-    /// `reachable(x, o)`: a lattice path for the agent to the object (the object itself left out
-    /// of the obstacles) within the step budget.
-    fn reachable(&self, x: &State, o: usize) -> bool {
-        let cs = CSpace::ignoring(&self.world, &x.objects, Mover::Free, Some(o));
-        let c = x.objects[o];
-        // The object's center, or the nearest free point around it when the agent does not fit
-        // there (an object in a tight corner).
-        let reach =
-            self.world.object_shape(o).bounding_radius() + self.world.agent_shape().radius();
-        let target = std::iter::once(c)
-            .chain(
-                (1..=4)
-                    .flat_map(|ring| (0..16).map(move |k| (ring, k)))
-                    .map(|(ring, k)| {
-                        let a = k as f64 * std::f64::consts::TAU / 16.0;
-                        c + Vec2::new(a.cos(), a.sin()) * reach * ring as f64 / 4.0
-                    }),
-            )
-            .find(|p| cs.is_free(*p));
-        let Some(target) = target else { return false };
-        let cfg = LatticeConfig {
-            max_expansions: self.cfg.reach_budget,
-            ..self.cfg.sub.motion.lattice
-        };
-        cs.is_free(x.agent) && lattice_path(&cs, x.agent, target, &[Vec2::ZERO], &cfg).is_some()
-    }
-
-    /// `propose_subgoals(x, o)`: (raw candidates, kept ones with the trivial subgoal last, the
-    /// Btl paths density they were drawn from).
-    fn propose(&mut self, x: &State, o: usize) -> Proposal {
-        let t0 = Instant::now();
-        let mut density = None;
-        let raw = match self.cfg.method {
-            crate::search::Method::Rnd | crate::search::Method::Mbts => {
-                subgoals::random_candidates(
-                    &self.world,
-                    x,
-                    o,
-                    self.bounds,
-                    self.cfg.candidates,
-                    &mut self.rng,
-                )
-            }
-            crate::search::Method::Btl => {
-                let d =
-                    subgoals::paths_density(&self.world, x, o, self.bounds, self.cfg.btl_cell, 0.2);
-                let raw = d.sample(self.cfg.candidates, &mut self.rng);
-                density = Some(Arc::new(d));
-                raw
-            }
-            crate::search::Method::Hum => subgoals::human_candidates(&self.puzzle, o),
-        };
-        self.counts.subgoal_time += t0.elapsed();
-        let mut pool = if self.cfg.filter {
-            subgoals::filter(
-                &self.world,
-                &self.puzzle.goal,
-                self.goal_object,
-                x,
-                o,
-                &raw,
-                self.cfg.subset,
-            )
-        } else {
-            raw.clone()
-        };
-        pool.shuffle(&mut self.rng);
-        pool.truncate(self.cfg.subset);
-        let here = x.objects[o];
-        if self.cfg.nudges && o == self.goal_object {
-            for dx in NUDGE_STEPS {
-                for dy in NUDGE_STEPS {
-                    if dx != 0.0 || dy != 0.0 {
-                        pool.push(here + Vec2::new(dx, dy));
-                    }
-                }
-            }
-        }
-        pool.push(here);
-        (raw, pool, density)
-    }
-
-    fn steps_to(&self, mut node: usize) -> Vec<PickPlace> {
-        let mut steps = Vec::new();
-        while let Some((parent, step)) = &self.nodes[node].parent {
-            steps.push(step.clone());
-            node = *parent;
-        }
-        steps.reverse();
-        steps
-    }
-
-    /// Validates and reports a found solution.
+    /// Validates and reports a found solution: the pick-places to `node`, then `tail`.
     fn finish(&mut self, node: usize, tail: Vec<PickPlace>, events: &mut Vec<SearchEvent>) {
-        let mut steps = self.steps_to(node);
+        let mut steps = self.tree.steps_to(node);
         steps.extend(tail);
-        let plan = to_plan(&self.puzzle, &steps);
-        match validate(&self.puzzle, &plan) {
+        let puzzle = self.ctx.task.puzzle();
+        let plan = to_plan(puzzle, &steps);
+        match validate(puzzle, &plan) {
             Ok(_) => {
                 events.push(SearchEvent::Solved {
                     node,
@@ -339,127 +186,139 @@ impl ForwardSearch {
         if self.status != Status::Running {
             return events;
         }
-        if self.cfg.method == Method::Mbts {
+        if self.ctx.cfg.method == Method::Mbts {
             self.step_baseline(&mut events);
             return events;
         }
-        let Some(node) = self.select_node() else {
+        let task = &self.ctx.task;
+        let goal = Vec2::from(task.goal().center);
+        let selected = self
+            .tree
+            .select(self.ctx.cfg.prio, task.goal_object(), goal, &mut self.rng);
+        let Some(node) = selected else {
             self.status = Status::Exhausted;
             events.push(SearchEvent::Exhausted);
             return events;
         };
         self.counts.iterations += 1;
-        self.nodes[node].visits += 1;
+        let n = &mut self.tree.nodes[node];
+        n.visits += 1;
         events.push(SearchEvent::NodeSelected {
             node,
-            score: self.nodes[node].score,
-            visits: self.nodes[node].visits,
+            score: n.score,
+            visits: n.visits,
         });
-        let x = self.nodes[node].state.clone();
+        let x = n.state.clone();
 
         self.counts.solves += 1;
-        let inner = self.cfg.inner;
-        let mut rng = self.rng.clone();
-        let mut sub = self.counts.sub;
-        let result = self
-            .solver()
-            .solve(&x, &inner, self.deadline, &mut rng, &mut sub);
-        self.rng = rng;
-        self.counts.sub = sub;
-        match result {
-            Ok(tail) => {
-                events.push(SearchEvent::SolveTried {
-                    node,
-                    result: Ok(()),
-                });
-                self.finish(node, tail, &mut events);
-                if self.status != Status::Running {
-                    return events;
-                }
+        let result = self.ctx.solver().solve(
+            &x,
+            &self.ctx.cfg.inner,
+            self.deadline,
+            &mut self.rng,
+            &mut self.counts.sub,
+        );
+        events.push(SearchEvent::SolveTried {
+            node,
+            result: result.as_ref().map(|_| ()).map_err(|r| *r),
+        });
+        if let Ok(tail) = result {
+            self.finish(node, tail, &mut events);
+            if self.status != Status::Running {
+                return events;
             }
-            Err(r) => events.push(SearchEvent::SolveTried {
-                node,
-                result: Err(r),
-            }),
         }
 
         // One free-agent C-space of x serves every subproblem from it.
-        let free = CSpace::new(&self.world, &x.objects, Mover::Free);
+        let free = CSpace::new(self.ctx.task.world(), &x.objects, Mover::Free);
         for o in 0..x.objects.len() {
             if self.late() {
                 break;
             }
-            if !self.reachable(&x, o) {
-                events.push(SearchEvent::Unreachable { node, object: o });
-                continue;
+            self.expand(node, &x, o, &free, &mut events);
+        }
+        events
+    }
+
+    /// Expands configuration `node` (= `x`, whose free-agent C-space is `free`) for object `o`:
+    /// `reachable`, `propose_subgoals`, then one subproblem per kept subgoal, adding the
+    /// configurations that `rej` lets in.
+    fn expand(
+        &mut self,
+        node: usize,
+        x: &State,
+        o: usize,
+        free: &CSpace,
+        events: &mut Vec<SearchEvent>,
+    ) {
+        let ctx = &self.ctx;
+        if !ctx.reachable(x, o) {
+            events.push(SearchEvent::Unreachable { node, object: o });
+            return;
+        }
+        let proposal = ctx.propose(x, o, &mut self.rng, &mut self.counts);
+        let kept = proposal.kept.clone();
+        events.push(SearchEvent::SubgoalsProposed { node, proposal });
+        for z in kept {
+            if self.late() {
+                break;
             }
-            let (raw, kept, density) = self.propose(&x, o);
-            events.push(SearchEvent::SubgoalsProposed {
-                node,
+            self.counts.subproblems += 1;
+            let g = Subgoal {
                 object: o,
-                raw,
-                kept: kept.clone(),
-                density,
-            });
-            for z in kept {
-                if self.late() {
-                    break;
-                }
-                self.counts.subproblems += 1;
-                let sub_cfg = self.cfg.sub;
-                let mut stats = self.counts.sub;
-                let r = sub_solve_in(
-                    &self.world,
-                    &free,
-                    &x,
-                    o,
-                    Place::At(z),
-                    &sub_cfg,
-                    &mut self.rng,
-                    &mut stats,
-                );
-                self.counts.sub = stats;
-                match r {
-                    Err(reason) => events.push(SearchEvent::SubproblemFailed {
-                        from: node,
+                place: Place::At(z),
+            };
+            let solved = sub_solve_in(
+                &ctx.task,
+                free,
+                x,
+                g,
+                &ctx.cfg.sub,
+                &mut self.rng,
+                &mut self.counts.sub,
+            );
+            let (step, next) = match solved {
+                Ok(s) => s,
+                Err(reason) => {
+                    let failure = Failure {
                         object: o,
                         z,
                         reason,
-                    }),
-                    Ok((step, next)) => {
-                        self.counts.solved_subproblems += 1;
-                        let key = similarity_key(&next, self.cfg.reject_cell);
-                        if self.cfg.reject
-                            && self.similar.get(&key).copied().unwrap_or(0) >= MAX_SIMILAR
-                        {
-                            events.push(SearchEvent::Rejected {
-                                from: node,
-                                object: o,
-                                z,
-                            });
-                            continue;
-                        }
-                        self.note_similar(&next);
-                        let score = self.score_of(&next);
-                        let to = self.nodes.len();
-                        self.nodes.push(Node {
-                            state: next,
-                            parent: Some((node, step.clone())),
-                            score,
-                            visits: 0,
-                        });
-                        events.push(SearchEvent::SubproblemSolved {
-                            from: node,
-                            to,
-                            object: o,
-                            z,
-                            step,
-                        });
-                    }
+                    };
+                    events.push(SearchEvent::SubproblemFailed {
+                        from: node,
+                        failure,
+                    });
+                    continue;
                 }
+            };
+            self.counts.solved_subproblems += 1;
+            let cell = ctx.cfg.reject_cell;
+            if ctx.cfg.reject && self.tree.too_similar(&next, cell) {
+                events.push(SearchEvent::Rejected {
+                    from: node,
+                    object: o,
+                    z,
+                });
+                continue;
             }
+            self.tree.note_similar(&next, cell);
+            let score = ctx.task.score(&next);
+            let to = self.tree.nodes.len();
+            self.tree.nodes.push(Node {
+                state: next,
+                parent: Some((node, step.clone())),
+                score,
+                visits: 0,
+            });
+            events.push(SearchEvent::SubproblemSolved {
+                from: node,
+                to,
+                object: o,
+                z,
+                step,
+            });
         }
-        events
     }
 
     fn step_baseline(&mut self, events: &mut Vec<SearchEvent>) {
@@ -470,31 +329,27 @@ impl ForwardSearch {
         }
         self.counts.iterations += 1;
         self.counts.solves += 1;
+        let root = &self.tree.nodes[0];
         events.push(SearchEvent::NodeSelected {
             node: 0,
-            score: self.nodes[0].score,
+            score: root.score,
             visits: self.counts.iterations as u32,
         });
-        let x = self.nodes[0].state.clone();
-        let cfg = self.cfg.mbts;
+        let x = root.state.clone();
         let mut rng = ChaCha8Rng::seed_from_u64(self.rng.random());
-        let mut sub = self.counts.sub;
-        let result = self
-            .solver()
-            .solve(&x, &cfg, self.deadline, &mut rng, &mut sub);
-        self.counts.sub = sub;
-        match result {
-            Ok(tail) => {
-                events.push(SearchEvent::SolveTried {
-                    node: 0,
-                    result: Ok(()),
-                });
-                self.finish(0, tail, events);
-            }
-            Err(r) => events.push(SearchEvent::SolveTried {
-                node: 0,
-                result: Err(r),
-            }),
+        let result = self.ctx.solver().solve(
+            &x,
+            &self.ctx.cfg.mbts,
+            self.deadline,
+            &mut rng,
+            &mut self.counts.sub,
+        );
+        events.push(SearchEvent::SolveTried {
+            node: 0,
+            result: result.as_ref().map(|_| ()).map_err(|r| *r),
+        });
+        if let Ok(tail) = result {
+            self.finish(0, tail, events);
         }
     }
 

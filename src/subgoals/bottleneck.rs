@@ -10,9 +10,10 @@ use std::collections::BinaryHeap;
 
 use rand::Rng;
 
-use crate::geometry::{Vec2, World};
+use crate::geometry::Vec2;
 use crate::keyframes::object_fits;
 use crate::state::State;
+use crate::task::Task;
 
 /// Most cells along a side of the grid graph (a scene with huge limits and no walls is cut to
 /// this).
@@ -80,16 +81,16 @@ impl PartialOrd for Item {
 }
 
 /// The paths density for `object` in configuration `state`, on cells of `cell` meters over
-/// `bounds`; sources are the vertices within `source_radius` of the object.
+/// the task's bounds; sources are the vertices within `source_radius` of the object.
 pub fn paths_density(
-    world: &World,
+    task: &Task,
     state: &State,
     object: usize,
-    bounds: [f64; 4],
     cell: f64,
     source_radius: f64,
 ) -> DensityGrid {
-    let [x0, x1, y0, y1] = bounds;
+    let world = task.world();
+    let [x0, x1, y0, y1] = task.bounds();
     let width = (((x1 - x0) / cell).floor() as usize).clamp(1, MAX_SIDE);
     let height = (((y1 - y0) / cell).floor() as usize).clamp(1, MAX_SIDE);
     let origin = Vec2::new(x0 + cell / 2.0, y0 + cell / 2.0);

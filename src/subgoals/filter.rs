@@ -1,28 +1,25 @@
 //! `Filter`: keep the candidates whose hypothetical configuration scores best.
 
-use crate::geometry::{Vec2, World};
-use crate::puzzle::GoalRegion;
-use crate::search::score;
+use crate::geometry::Vec2;
 use crate::state::State;
+use crate::task::Task;
 
 /// The candidates whose hypothetical configuration (object moved to z, the agent beside it,
 /// approximated as at z) scores at least as well as `state` itself, best first; at least `keep`
 /// of them, by score, when fewer do.
 pub fn filter(
-    world: &World,
-    goal: &GoalRegion,
-    goal_object: usize,
+    task: &Task,
     state: &State,
     object: usize,
     candidates: &[Vec2],
     keep: usize,
 ) -> Vec<Vec2> {
-    let floor = score(world, goal, goal_object, state);
+    let floor = task.score(state);
     let mut scored: Vec<(f64, Vec2)> = candidates
         .iter()
         .map(|&z| {
             let hypo = state.with_moved(object, z, z);
-            (score(world, goal, goal_object, &hypo), z)
+            (task.score(&hypo), z)
         })
         .collect();
     scored.sort_by(|a, b| b.0.total_cmp(&a.0));

@@ -7,9 +7,10 @@
 
 use rand::Rng;
 
-use crate::geometry::{Vec2, World};
+use crate::geometry::Vec2;
 use crate::keyframes::object_fits;
 use crate::state::State;
+use crate::task::Task;
 
 /// Standard deviation of the local draws, meters.
 pub const LOCAL_SIGMA: f64 = 0.6;
@@ -22,17 +23,17 @@ fn normal2(rng: &mut impl Rng) -> Vec2 {
     Vec2::new(r * v.cos(), r * v.sin())
 }
 
-/// Up to `n` random positions in `bounds` where `object` fits (clear of walls and the other
+/// Up to `n` random positions in the task's bounds where `object` fits (clear of walls and the other
 /// objects), alternating uniform and local draws, from at most `20 n` draws.
 pub fn random_candidates(
-    world: &World,
+    task: &Task,
     state: &State,
     object: usize,
-    bounds: [f64; 4],
     n: usize,
     rng: &mut impl Rng,
 ) -> Vec<Vec2> {
-    let [x0, x1, y0, y1] = bounds;
+    let world = task.world();
+    let [x0, x1, y0, y1] = task.bounds();
     let here = state.objects[object];
     let mut out = Vec::with_capacity(n);
     for k in 0..20 * n {

@@ -89,7 +89,7 @@ pub struct RunKey {
 
 /// Errors of reading and writing run files.
 #[derive(Debug, thiserror::Error)]
-pub enum RecordError {
+pub enum RunsError {
     #[error("{path}: {source}")]
     Io {
         path: PathBuf,
@@ -103,8 +103,8 @@ pub enum RecordError {
     },
 }
 
-fn io(path: &Path) -> impl FnOnce(std::io::Error) -> RecordError + '_ {
-    move |source| RecordError::Io {
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> RunsError + '_ {
+    move |source| RunsError::Io {
         path: path.to_path_buf(),
         source,
     }
@@ -112,7 +112,7 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> RecordError + '_ {
 
 /// Parses the text of a runs file. A last line without its newline is an interrupted write
 /// and is skipped; any other bad line is an error naming its line number.
-pub fn parse_runs(text: &str, path: &Path) -> Result<Vec<RunRecord>, RecordError> {
+pub fn parse_runs(text: &str, path: &Path) -> Result<Vec<RunRecord>, RunsError> {
     let complete = match text.rfind('\n') {
         Some(i) => &text[..=i],
         None => "",
@@ -122,13 +122,13 @@ pub fn parse_runs(text: &str, path: &Path) -> Result<Vec<RunRecord>, RecordError
         if line.trim().is_empty() {
             continue;
         }
-        let r: RunRecord = serde_json::from_str(line).map_err(|e| RecordError::Parse {
+        let r: RunRecord = serde_json::from_str(line).map_err(|e| RunsError::Parse {
             path: path.to_path_buf(),
             line: i + 1,
             message: e.to_string(),
         })?;
         if r.schema != SCHEMA {
-            return Err(RecordError::Parse {
+            return Err(RunsError::Parse {
                 path: path.to_path_buf(),
                 line: i + 1,
                 message: format!("schema {} (this version reads {SCHEMA})", r.schema),
@@ -140,7 +140,7 @@ pub fn parse_runs(text: &str, path: &Path) -> Result<Vec<RunRecord>, RecordError
 }
 
 /// Reads a runs file; a missing file has no runs.
-pub fn read_runs(path: &Path) -> Result<Vec<RunRecord>, RecordError> {
+pub fn read_runs(path: &Path) -> Result<Vec<RunRecord>, RunsError> {
     match std::fs::read_to_string(path) {
         Ok(text) => parse_runs(&text, path),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Vec::new()),
@@ -157,7 +157,7 @@ pub struct RunLog {
 impl RunLog {
     /// Opens (or creates) `path` for appending and returns the runs it already holds. A partial
     /// last line left by an interrupted write is cut off first.
-    pub fn open(path: &Path) -> Result<(RunLog, Vec<RunRecord>), RecordError> {
+    pub fn open(path: &Path) -> Result<(RunLog, Vec<RunRecord>), RunsError> {
         let mut file = OpenOptions::new()
             .create(true)
             .read(true)
@@ -182,8 +182,8 @@ impl RunLog {
     }
 
     /// Appends one record as one line, in a single write, and flushes it to the OS.
-    pub fn append(&mut self, r: &RunRecord) -> Result<(), RecordError> {
-        let mut line = serde_json::to_string(r).map_err(|e| RecordError::Parse {
+    pub fn append(&mut self, r: &RunRecord) -> Result<(), RunsError> {
+        let mut line = serde_json::to_string(r).map_err(|e| RunsError::Parse {
             path: self.path.clone(),
             line: 0,
             message: e.to_string(),

@@ -7,7 +7,7 @@ use subgoal::puzzle::Puzzle;
 use subgoal::search::{Method, Node, SearchEvent, Status};
 
 #[cfg(feature = "rerun")]
-pub type Rec = Option<(subgoal::record::Recorder, std::path::PathBuf)>;
+pub type Rec = Option<(subgoal::recording::Recorder, std::path::PathBuf)>;
 /// No recorder: this build has no Rerun support.
 #[cfg(not(feature = "rerun"))]
 pub struct Rec;
@@ -17,7 +17,7 @@ pub struct Rec;
 pub fn start(path: Option<&Path>, puzzle: &Puzzle, method: Option<Method>) -> anyhow::Result<Rec> {
     Ok(match path {
         Some(p) => Some((
-            subgoal::record::Recorder::create(p, puzzle, method)?,
+            subgoal::recording::Recorder::create(p, puzzle, method)?,
             p.to_path_buf(),
         )),
         None => None,

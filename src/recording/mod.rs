@@ -29,9 +29,10 @@ use rerun::blueprint::{
 };
 use rerun::{Color, RecordingStream};
 
+use crate::palette::{self, Rgba};
 use crate::plan::Plan;
 use crate::puzzle::Puzzle;
-use crate::search::{Method, Node, SearchEvent, Status};
+use crate::search::{Failure, Method, Node, Proposal, SearchEvent, Status};
 use crate::state::State;
 use crate::subgoals::DensityGrid;
 pub use layout::tidy;
@@ -48,9 +49,6 @@ pub enum RecordError {
 /// (and always at the end), which keeps a long search's recording small.
 pub const TREE_EVERY_ITERATION: usize = 400;
 
-const GOAL_RED: [u8; 3] = [220, 60, 60];
-const CARRIED: [u8; 3] = [255, 200, 0];
-
 fn rgb(c: [f64; 3]) -> Color {
     let q = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
     Color::from_rgb(q(c[0]), q(c[1]), q(c[2]))
@@ -61,8 +59,10 @@ fn screen(v: &[crate::geometry::Vec2]) -> Vec<[f32; 2]> {
     v.iter().map(|p| to_screen(p.x, p.y)).collect()
 }
 
-fn c3(c: [u8; 3]) -> Color {
-    Color::from_rgb(c[0], c[1], c[2])
+/// A colour of the project's palette.
+fn pal(c: Rgba) -> Color {
+    let [r, g, b, a] = palette::to_u8(c);
+    Color::from_unmultiplied_rgba(r, g, b, a)
 }
 
 /// Writes one recording.
@@ -194,14 +194,14 @@ impl Recorder {
         log(
             "scene/goal",
             &rerun::LineStrips2D::new([rounded_box(&goal_box, 1)])
-                .with_colors([c3(GOAL_RED)])
+                .with_colors([pal(palette::GOAL_EDGE)])
                 .with_radii([0.01f32])
                 .with_labels(["goal"]),
         )?;
         log(
             "scene/agent_start",
             &rerun::LineStrips2D::new([disk(p.agent.start, p.agent.radius, 32)])
-                .with_colors([c3([240, 180, 80])])
+                .with_colors([pal(palette::AGENT_START)])
                 .with_radii([0.006f32]),
         )?;
         if !p.hum_subgoals.is_empty() {
@@ -223,7 +223,7 @@ impl Recorder {
                 "scene/hum",
                 &rerun::Points2D::new(pts)
                     .with_radii([0.04f32])
-                    .with_colors([c3([150, 60, 200])])
+                    .with_colors([pal(palette::HUM)])
                     .with_labels(labels),
             )?;
         }
@@ -253,7 +253,7 @@ impl Recorder {
         self.log(
             &format!("{prefix}/agent"),
             &rerun::LineStrips2D::new([disk(a, self.puzzle.agent.radius, 32)])
-                .with_colors([c3([240, 150, 40])])
+                .with_colors([pal(palette::AGENT)])
                 .with_radii([0.01f32]),
         )?;
         let at: Vec<[f64; 2]> = s.objects.iter().map(|p| [p.x, p.y]).collect();
@@ -270,15 +270,15 @@ impl Recorder {
     fn flush_iteration(&mut self, nodes: &[Node], force_tree: bool) -> Result<(), RecordError> {
         if self.iteration > 0 {
             let solved = rerun::LineStrips2D::new(std::mem::take(&mut self.solved_strips))
-                .with_colors([c3([40, 170, 80])])
+                .with_colors([pal(palette::CARRY_PATH)])
                 .with_radii([0.008f32]);
             self.log("search/subproblems/solved", &solved)?;
             let approach = rerun::LineStrips2D::new(std::mem::take(&mut self.approach_strips))
-                .with_colors([c3([150, 150, 150])])
+                .with_colors([pal(palette::APPROACH_PATH)])
                 .with_radii([0.004f32]);
             self.log("search/subproblems/approach", &approach)?;
             let failed = rerun::Points2D::new(std::mem::take(&mut self.failed_points))
-                .with_colors([c3([220, 40, 40])])
+                .with_colors([pal(palette::FAILED)])
                 .with_radii([0.025f32])
                 .with_labels(std::mem::take(&mut self.failed_labels));
             self.log("search/subproblems/failed", &failed)?;
@@ -330,13 +330,13 @@ impl Recorder {
             .enumerate()
             .map(|(i, n)| {
                 if on_path[i] {
-                    c3([230, 180, 0])
+                    pal(palette::NODE_SOLUTION)
                 } else if n.visits >= 2 {
-                    c3([140, 140, 140])
+                    pal(palette::NODE_DONE)
                 } else if n.visits == 1 {
-                    c3([240, 130, 40])
+                    pal(palette::NODE_VISITED)
                 } else {
-                    c3([60, 160, 90])
+                    pal(palette::NODE_OPEN)
                 }
             })
             .collect();
@@ -385,19 +385,22 @@ impl Recorder {
         self.text(e.describe(&self.names))?;
         match e {
             SearchEvent::SubgoalsProposed {
-                raw, kept, density, ..
+                proposal: Proposal {
+                    raw, kept, density, ..
+                },
+                ..
             } => {
                 self.log(
                     "search/candidates/raw",
                     &rerun::Points2D::new(screen(raw))
                         .with_radii([0.015f32])
-                        .with_colors([c3([120, 120, 200])]),
+                        .with_colors([pal(palette::RAW_CANDIDATE)]),
                 )?;
                 self.log(
                     "search/candidates/kept",
                     &rerun::Points2D::new(screen(kept))
                         .with_radii([0.03f32])
-                        .with_colors([c3([0, 200, 120])]),
+                        .with_colors([pal(palette::KEPT_CANDIDATE)]),
                 )?;
                 if let Some(d) = density {
                     self.density(d)?;
@@ -409,9 +412,7 @@ impl Recorder {
             }
             SearchEvent::SubproblemFailed {
                 from,
-                object,
-                z,
-                reason,
+                failure: Failure { object, z, reason },
             } => {
                 if let Some(f) = self.failed.get_mut(*from) {
                     *f += 1;
@@ -437,11 +438,7 @@ impl Recorder {
                     let c = d.center(i, j);
                     pts.push(to_screen(c.x, c.y));
                     let f = (v / max).sqrt();
-                    colors.push(Color::from_rgb(
-                        (255.0 * f) as u8,
-                        (80.0 * (1.0 - f)) as u8,
-                        (255.0 * (1.0 - f)) as u8,
-                    ));
+                    colors.push(pal(palette::density(f as f32)));
                 }
             }
         }
@@ -459,28 +456,31 @@ impl Recorder {
         let mut trace: Vec<[f32; 2]> = Vec::new();
         for f in &frames {
             self.rec.set_duration_secs("plan_time", f.time);
-            trace.push(to_screen(f.agent[0], f.agent[1]));
+            let agent = f.agent();
+            trace.push(to_screen(agent[0], agent[1]));
             self.log(
                 "plan/agent",
-                &rerun::LineStrips2D::new([disk(f.agent, self.puzzle.agent.radius, 32)])
-                    .with_colors([c3([240, 150, 40])])
+                &rerun::LineStrips2D::new([disk(agent, self.puzzle.agent.radius, 32)])
+                    .with_colors([pal(palette::AGENT)])
                     .with_radii([0.012f32]),
             )?;
             self.log(
                 "plan/trace",
                 &rerun::LineStrips2D::new([trace.clone()])
-                    .with_colors([c3([240, 150, 40])])
+                    .with_colors([pal(palette::AGENT)])
                     .with_radii([0.005f32]),
             )?;
-            let centers: Vec<[f32; 2]> = f.objects.iter().map(|o| to_screen(o[0], o[1])).collect();
+            let objects: Vec<[f64; 2]> =
+                f.pose.state.objects.iter().map(|o| o.to_array()).collect();
+            let centers: Vec<[f32; 2]> = objects.iter().map(|o| to_screen(o[0], o[1])).collect();
             let colors: Vec<Color> = self
                 .puzzle
                 .objects
                 .iter()
                 .enumerate()
                 .map(|(i, o)| {
-                    if f.carried == Some(i) {
-                        c3(CARRIED)
+                    if f.pose.carried == Some(i) {
+                        pal(palette::CARRIED)
                     } else {
                         rgb(o.color)
                     }
@@ -493,9 +493,15 @@ impl Recorder {
                     .with_radii([0.02f32])
                     .with_labels(self.names.clone()),
             )?;
-            let outlines = self.outlines(&f.objects);
+            let outlines = self.outlines(&objects);
             let widths: Vec<f32> = (0..outlines.len())
-                .map(|i| if f.carried == Some(i) { 0.03 } else { 0.012 })
+                .map(|i| {
+                    if f.pose.carried == Some(i) {
+                        0.03
+                    } else {
+                        0.012
+                    }
+                })
                 .collect();
             self.log(
                 "plan/outlines",

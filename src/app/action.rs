@@ -1,0 +1,111 @@
+//! What the panels, dialogs and shortcuts ask the editor to do. They read the editor's state
+//! and change only their own widgets' state directly; every change that reaches across
+//! concerns (the document, the search, the files) is an [`Action`], applied in one place,
+//! [`EditorApp::apply`], once the frame's panels are drawn.
+
+use std::path::PathBuf;
+
+use super::files::Purpose;
+use super::tools::{Selection, Tool};
+use super::{EditorApp, Pending};
+use crate::puzzle::Puzzle;
+
+/// One request to the editor.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Action {
+    /// A new puzzle (asking first when there are unsaved changes).
+    New,
+    /// Open a puzzle file (asking first when there are unsaved changes).
+    Open(PathBuf),
+    /// Show the file chooser for a purpose.
+    Choose(Purpose),
+    /// Save to the document's path, or ask for one.
+    Save,
+    /// What the file chooser returned.
+    Chosen(Purpose, PathBuf),
+    /// The user's answer to the unsaved-changes question: save first or not, then go on.
+    Resume {
+        save_first: bool,
+        pending: Pending,
+    },
+    Undo,
+    Redo,
+    /// Fit the view to the puzzle.
+    Fit,
+    Tool(Tool),
+    Select(Option<Selection>),
+    /// Replace the puzzle by this edited copy (one undo step), then select `select`.
+    Edit {
+        puzzle: Box<Puzzle>,
+        select: Option<Selection>,
+    },
+    /// Delete a part of the puzzle.
+    Delete(Selection),
+    /// One iteration of the search.
+    Step,
+    /// Iterations until the Run budget is used.
+    Run,
+    Pause,
+    /// A fresh search of the puzzle as it is now.
+    Reset,
+    /// Back to the puzzle under edit (Esc).
+    StopShowing,
+}
+
+impl EditorApp {
+    /// Applies one action.
+    pub fn apply(&mut self, action: Action) {
+        let edit = &mut self.edit;
+        match action {
+            Action::New => self.request_new(),
+            Action::Open(p) => self.request_open(p),
+            Action::Choose(purpose) => self.choose(purpose),
+            Action::Save => {
+                self.save();
+            }
+            Action::Chosen(purpose, path) => match purpose {
+                Purpose::Open => self.request_open(path),
+                Purpose::SaveAs => self.save_as(&path),
+                Purpose::ExportPng => self.export_png(&path),
+                Purpose::OpenPlan => self.open_plan(&path),
+            },
+            Action::Resume {
+                save_first,
+                pending,
+            } => {
+                if !save_first || self.save() {
+                    self.resume(pending);
+                }
+            }
+            Action::Undo => {
+                edit.doc.undo();
+            }
+            Action::Redo => {
+                edit.doc.redo();
+            }
+            Action::Fit => edit.fit(),
+            Action::Tool(t) => edit.tool = t,
+            Action::Select(s) => edit.selection = s,
+            Action::Edit { puzzle, select } => {
+                if *puzzle != *edit.doc.puzzle() {
+                    edit.doc.edit(|q| *q = *puzzle);
+                }
+                edit.selection = select;
+            }
+            Action::Delete(s) => {
+                edit.doc.edit(|q| super::tools::delete(q, s));
+                edit.selection = None;
+            }
+            Action::Step | Action::Run | Action::Reset if !edit.problems.is_empty() => {
+                self.session.clear();
+                self.shell.error =
+                    Some("the puzzle has problems: fix them before searching".into());
+            }
+            Action::Step => self.session.step(edit.doc.puzzle()),
+            Action::Run => self.session.run(edit.doc.puzzle()),
+            Action::Reset => self.session.reset(edit.doc.puzzle()),
+            Action::Pause => self.session.pause(),
+            Action::StopShowing => self.session.stop_showing(),
+        }
+    }
+}

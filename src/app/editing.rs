@@ -1,0 +1,54 @@
+//! The editing concern of the editor: the document, the tool, the selection, the canvas and the
+//! live validation of the puzzle under edit.
+
+use super::canvas::Canvas;
+use super::document::Document;
+use super::problems::{self, Problem};
+use super::tools::{Selection, Tool};
+
+/// What is being edited and how it is shown.
+pub struct Editing {
+    pub doc: Document,
+    pub tool: Tool,
+    pub selection: Option<Selection>,
+    pub canvas: Canvas,
+    /// The problems of the puzzle as it is now (see [`Editing::refresh_problems`]).
+    pub problems: Vec<Problem>,
+    /// The document revision `problems` were computed for.
+    problems_rev: Option<u64>,
+}
+
+impl Editing {
+    /// Editing `doc` with the select tool, nothing selected.
+    pub fn new(doc: Document) -> Self {
+        Self {
+            doc,
+            tool: Tool::Select,
+            selection: None,
+            canvas: Canvas::default(),
+            problems: Vec::new(),
+            problems_rev: None,
+        }
+    }
+
+    /// Puts `doc` in place of the document, with a fresh view.
+    pub fn replace_doc(&mut self, doc: Document) {
+        self.doc = doc;
+        self.problems_rev = None;
+        self.selection = None;
+        self.canvas.fit_pending = true;
+    }
+
+    /// Recomputes the problems when the document changed since they were computed.
+    pub fn refresh_problems(&mut self) {
+        if self.problems_rev != Some(self.doc.revision()) {
+            self.problems = problems::problems(self.doc.puzzle());
+            self.problems_rev = Some(self.doc.revision());
+        }
+    }
+
+    /// Fits the view to the puzzle.
+    pub fn fit(&mut self) {
+        self.canvas.fit(self.doc.puzzle().bounds());
+    }
+}

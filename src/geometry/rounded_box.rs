@@ -1,0 +1,31 @@
+//! The rounded box: the shape of every wall and movable object.
+
+use serde::{Deserialize, Serialize};
+
+/// A rectangle with rounded corners, the shape of every wall and movable object.
+///
+/// Invariants (checked by the puzzle's validation): `size` components are finite
+/// and positive, `0 <= radius <= min(size) / 2`, `center` and `angle` are finite.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RoundedBox {
+    /// Center in world coordinates, meters.
+    pub center: [f64; 2],
+    /// Outer extents along the box's own x and y axes, including the corner rounding, meters.
+    pub size: [f64; 2],
+    /// Corner radius, meters.
+    pub radius: f64,
+    /// Orientation: counter-clockwise rotation of the box's x axis from the world x axis, radians.
+    pub angle: f64,
+}
+
+impl RoundedBox {
+    /// An axis-aligned rounded box.
+    pub fn axis_aligned(center: [f64; 2], size: [f64; 2], radius: f64) -> Self {
+        Self {
+            center,
+            size,
+            radius,
+            angle: 0.0,
+        }
+    }
+}

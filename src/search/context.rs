@@ -1,0 +1,114 @@
+//! The immutable half of a forward search: the task and the configuration. Everything here
+//! reads them and takes the search's mutable parts (its RNG, its counters) as arguments, so
+//! that the borrows of a step are disjoint.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use rand::Rng;
+use rand::seq::SliceRandom;
+
+use super::config::{Method, SearchConfig};
+use super::events::Proposal;
+use super::{Counts, NUDGE_STEPS};
+use crate::geometry::{Mover, Vec2};
+use crate::lgp::Solver;
+use crate::motion::{CSpace, LatticeConfig, lattice_path};
+use crate::state::State;
+use crate::subgoals;
+use crate::task::Task;
+
+/// What a search never changes.
+pub(super) struct Context {
+    pub task: Task,
+    pub cfg: SearchConfig,
+}
+
+impl Context {
+    /// `solve` P(x, g) on this task with this search's subproblem settings.
+    pub fn solver(&self) -> Solver<'_> {
+        Solver {
+            task: &self.task,
+            sub: &self.cfg.sub,
+        }
+    }
+
+    /// `reachable(x, o)`: a lattice path for the agent to the object (the object itself left
+    /// out of the obstacles) within the step budget.
+    pub fn reachable(&self, x: &State, o: usize) -> bool {
+        let world = self.task.world();
+        let cs = CSpace::ignoring(world, &x.objects, Mover::Free, Some(o));
+        let c = x.objects[o];
+        // The object's center, or the nearest free point around it when the agent does not fit
+        // there (an object in a tight corner).
+        let reach = world.object_shape(o).bounding_radius() + world.agent_shape().radius();
+        let target = std::iter::once(c)
+            .chain(
+                (1..=4)
+                    .flat_map(|ring| (0..16).map(move |k| (ring, k)))
+                    .map(|(ring, k)| {
+                        let a = k as f64 * std::f64::consts::TAU / 16.0;
+                        c + Vec2::new(a.cos(), a.sin()) * reach * ring as f64 / 4.0
+                    }),
+            )
+            .find(|p| cs.is_free(*p));
+        let Some(target) = target else { return false };
+        let cfg = LatticeConfig {
+            max_expansions: self.cfg.reach_budget,
+            ..self.cfg.sub.motion.lattice
+        };
+        cs.is_free(x.agent) && lattice_path(&cs, x.agent, target, &[Vec2::ZERO], &cfg).is_some()
+    }
+
+    /// `propose_subgoals(x, o)`: the raw candidates of the configured method, and the kept ones
+    /// (filtered, a random subset, the nudges of the goal object, the trivial subgoal last).
+    /// The time spent on raw candidates is added to `counts.subgoal_time`.
+    pub fn propose(
+        &self,
+        x: &State,
+        o: usize,
+        rng: &mut impl Rng,
+        counts: &mut Counts,
+    ) -> Proposal {
+        let (task, cfg) = (&self.task, &self.cfg);
+        let t0 = Instant::now();
+        let mut density = None;
+        let raw = match cfg.method {
+            Method::Rnd | Method::Mbts => {
+                subgoals::random_candidates(task, x, o, cfg.candidates, rng)
+            }
+            Method::Btl => {
+                let d = subgoals::paths_density(task, x, o, cfg.btl_cell, 0.2);
+                let raw = d.sample(cfg.candidates, rng);
+                density = Some(Arc::new(d));
+                raw
+            }
+            Method::Hum => subgoals::human_candidates(task, o),
+        };
+        counts.subgoal_time += t0.elapsed();
+        let mut kept = if cfg.filter {
+            subgoals::filter(task, x, o, &raw, cfg.subset)
+        } else {
+            raw.clone()
+        };
+        kept.shuffle(rng);
+        kept.truncate(cfg.subset);
+        let here = x.objects[o];
+        if cfg.nudges && o == task.goal_object() {
+            for dx in NUDGE_STEPS {
+                for dy in NUDGE_STEPS {
+                    if dx != 0.0 || dy != 0.0 {
+                        kept.push(here + Vec2::new(dx, dy));
+                    }
+                }
+            }
+        }
+        kept.push(here);
+        Proposal {
+            object: o,
+            raw,
+            kept,
+            density,
+        }
+    }
+}
