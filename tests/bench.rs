@@ -121,7 +121,11 @@ fn every_run_has_its_own_recorded_seed() {
     let alone = bench::jobs(&scenes[1..], &parse_methods("mbts").unwrap(), 10, 0);
     assert!(alone.iter().all(|j| seeds.contains(&j.seed)));
     // free-cube has no Hum subgoals: no hum-r runs for it.
-    assert!(!jobs.iter().any(|j| j.method == subgoal::search::Preset::HumR && j.scene == 0));
+    assert!(
+        !jobs
+            .iter()
+            .any(|j| j.method == subgoal::search::Preset::HumR && j.scene == 0)
+    );
 }
 
 #[test]

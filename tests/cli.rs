@@ -135,3 +135,27 @@ fn every_subcommand_has_help_with_an_example() {
         assert!(text(&o).0.contains("Example"), "{cmd}");
     }
 }
+
+#[test]
+fn unknown_methods_and_planners_are_errors_that_name_the_known_ones() {
+    let puzzle = common::own("free-cube");
+    for (flag, bad, known) in [
+        ("--method", "random", "rnd"),
+        ("--planner", "prm", "lattice"),
+    ] {
+        let o = subgoal(&["solve", s(&puzzle), flag, bad]);
+        let (_, err) = text(&o);
+        assert_eq!(o.status.code(), Some(2), "{flag} {bad}: {err}");
+        assert!(err.contains(bad) && err.contains(known), "{err}");
+    }
+    let o = subgoal(&[
+        "bench",
+        "--methods",
+        "rnd-fpr,rnd",
+        "--out",
+        s(&tmp("bad-methods")),
+    ]);
+    let (_, err) = text(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("'rnd'") && err.contains("btl-fpr"), "{err}");
+}

@@ -91,7 +91,10 @@ mod tests {
         assert!((pb.time - pb.duration()).abs() < 1e-12);
         assert!(!pb.playing);
         let (end, trace) = pb.pose();
-        assert!(end.object(0).is_some_and(|c| p.goal.contains(c)), "the cube ends in the goal");
+        assert!(
+            end.object(0).is_some_and(|c| p.goal.contains(c)),
+            "the cube ends in the goal"
+        );
         assert!(trace.len() > 2);
     }
 }

@@ -329,3 +329,73 @@ fn check_name<'a>(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn four_blocks() -> Puzzle {
+        crate::puzzle::load("puzzles/four-blocks.toml".as_ref())
+            .expect("loads")
+            .puzzle
+    }
+
+    #[test]
+    fn a_plannable_puzzle_has_no_problems() {
+        let p = four_blocks();
+        assert!(p.problems().is_empty());
+        assert_eq!(p.validate(), Ok(()));
+    }
+
+    #[test]
+    fn a_field_problem_is_reported_alone_with_its_subject() {
+        let mut p = four_blocks();
+        p.walls[2].shape.size[0] = -1.0;
+        p.agent.start = p.objects[0].shape.center;
+        let all = p.problems();
+        assert_eq!(all.len(), 1, "{all:?}");
+        assert_eq!(all[0].kind, ProblemKind::Field);
+        assert_eq!(all[0].subject, Some(Subject::Wall(2)));
+        assert_eq!(all[0].field, "walls[2].size");
+        assert_eq!(p.validate(), Err(all[0].clone()));
+    }
+
+    #[test]
+    fn model_problems_are_all_reported_each_pair_once() {
+        let mut p = four_blocks();
+        p.agent.start = p.objects[0].shape.center;
+        p.objects[2].shape.center = p.objects[1].shape.center;
+        for o in &mut p.objects {
+            o.goal = false;
+        }
+        p.hum_subgoals.push(crate::puzzle::HumSubgoal {
+            position: [0.0, 0.0],
+            object: Some("nothing".into()),
+        });
+        let all = p.problems();
+        let kinds: Vec<(ProblemKind, Option<Subject>)> =
+            all.iter().map(|e| (e.kind, e.subject)).collect();
+        let hum = p.hum_subgoals.len() - 1;
+        assert_eq!(
+            kinds,
+            [
+                (ProblemKind::GoalObject, None),
+                (ProblemKind::HumObject, Some(Subject::Hum(hum))),
+                (ProblemKind::Collision, Some(Subject::Agent)),
+                (ProblemKind::Collision, Some(Subject::Object(1))),
+            ],
+            "{all:?}"
+        );
+        // The first problem is what `validate` reports.
+        assert_eq!(p.validate(), Err(all[0].clone()));
+        let other = format!("object '{}'", p.objects[2].name);
+        assert!(all[3].message.contains(&other), "{all:?}");
+    }
+
+    #[test]
+    fn obstacle_names_never_panic() {
+        let p = four_blocks();
+        assert_eq!(p.obstacle_name(Obstacle::Wall(99)), "wall '?'");
+        assert_eq!(p.obstacle_name(Obstacle::Limits), "the workspace limits");
+    }
+}
