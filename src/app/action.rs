@@ -1,7 +1,7 @@
 //! What the panels, dialogs and shortcuts ask the editor to do. They read the editor's state
 //! and change only their own widgets' state directly; every change that reaches across
-//! concerns (the document, the search, the files) is an [`Action`], applied in one place,
-//! [`EditorApp::apply`], once the frame's panels are drawn.
+//! concerns (the document, the search, the files) is an [`Action`], carried out in one place,
+//! [`EditorApp::apply`], as soon as the panel that asked for it is drawn.
 
 use std::path::PathBuf;
 

@@ -244,8 +244,7 @@ impl eframe::App for EditorApp {
         self.session.poll(self.edit.doc.puzzle());
         self.handle_close(&ctx);
         self.handle_drops(&ctx);
-        let mut actions = self.shortcuts(&ctx);
-        for a in std::mem::take(&mut actions) {
+        for a in self.shortcuts(&ctx) {
             self.apply(a);
         }
         self.edit.refresh_problems();
@@ -254,22 +253,25 @@ impl eframe::App for EditorApp {
             ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
             self.shell.title = title;
         }
-        actions.extend(panels::menu_bar(ui, &mut self.edit, &self.shell.recent));
+        // Each panel's action is carried out as soon as the panel is drawn, so that what it
+        // opens (a dialog, a search) is drawn in the same frame.
+        if let Some(a) = panels::menu_bar(ui, &mut self.edit, &self.shell.recent) {
+            self.apply(a);
+        }
         panels::status_bar(
             ui,
             &self.edit,
             &self.shell.stats,
             self.shell.notice.as_deref(),
         );
-        actions.extend(panels::right_panel(ui, &self.edit));
+        if let Some(a) = panels::right_panel(ui, &self.edit) {
+            self.apply(a);
+        }
         let current = self.session.current(self.edit.doc.puzzle());
         let can_search = self.edit.problems.is_empty();
-        actions.extend(search_panel::left_panel(
-            ui,
-            &mut self.session,
-            current,
-            can_search,
-        ));
+        if let Some(a) = search_panel::left_panel(ui, &mut self.session, current, can_search) {
+            self.apply(a);
+        }
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
@@ -297,8 +299,7 @@ impl eframe::App for EditorApp {
             pb.advance(ctx.input(|i| f64::from(i.stable_dt)));
             ctx.request_repaint();
         }
-        actions.extend(self.dialogs(&ctx));
-        for a in actions {
+        if let Some(a) = self.dialogs(&ctx) {
             self.apply(a);
         }
     }
