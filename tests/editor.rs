@@ -432,3 +432,48 @@ fn random_session(seed: u64) {
     );
     assert!(!h.state().edit.doc.dirty());
 }
+
+#[test]
+fn the_properties_panel_deletes_the_selection_and_a_problem_click_selects_its_subject() {
+    let dir = tmp_dir("props");
+    let path = copy_puzzle("four-blocks.toml", &dir);
+    let mut h = editor(&path);
+    let before = h.state().edit.doc.puzzle().clone();
+    let object = before.objects[1].clone();
+    click(&mut h, object.shape.center);
+    assert_eq!(h.state().edit.selection, Some(Selection::Object(1)));
+    h.get_by_label("Delete object").click();
+    h.run_steps(2);
+    let p = h.state().edit.doc.puzzle().clone();
+    assert_eq!(p.objects.len(), before.objects.len() - 1);
+    assert!(p.objects.iter().all(|o| o.name != object.name));
+    assert_eq!(h.state().edit.selection, None);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run_steps(2);
+    assert_eq!(h.state().edit.doc.puzzle(), &before, "one undo step");
+    // Drag the agent onto an object: the problem names the agent, and clicking it selects it.
+    drag(&mut h, before.agent.start, before.objects[0].shape.center);
+    assert!(
+        h.state()
+            .edit
+            .problems
+            .iter()
+            .any(|pr| pr.about == Some(Selection::Agent)),
+        "{:?}",
+        h.state().edit.problems
+    );
+    // Empty floor: nothing selected.
+    click(&mut h, [0.3, -0.4]);
+    assert_eq!(h.state().edit.selection, None);
+    let message = h
+        .state()
+        .edit
+        .problems
+        .iter()
+        .find(|pr| pr.about == Some(Selection::Agent))
+        .map(|pr| pr.message.clone())
+        .expect("an agent problem");
+    h.get_by_label(&message).click();
+    h.run_steps(2);
+    assert_eq!(h.state().edit.selection, Some(Selection::Agent));
+}
