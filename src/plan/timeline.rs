@@ -3,7 +3,7 @@
 use crate::geometry::Vec2;
 use crate::plan::{Plan, Segment};
 use crate::puzzle::Puzzle;
-use crate::state::Pose;
+use crate::state::{Pose, State};
 
 /// Agent speed of the animation, meters per second.
 pub const SPEED: f64 = 1.0;
@@ -27,20 +27,12 @@ impl Frame {
 /// last frame is the plan's end state. Objects a plan names that the puzzle lacks are ignored
 /// (plans are validated before they are animated).
 pub fn frames(puzzle: &Puzzle, plan: &Plan, dt: f64) -> Vec<Frame> {
-    let mut objects: Vec<[f64; 2]> = puzzle.objects.iter().map(|o| o.shape.center).collect();
-    let mut agent = puzzle.agent.start;
+    let mut state = State::start(puzzle);
     let mut t = 0.0;
-    let frame = |time: f64, agent: [f64; 2], objects: &[[f64; 2]], carried: Option<usize>| Frame {
-        time,
-        pose: Pose {
-            state: crate::state::State {
-                agent: Vec2::from(agent),
-                objects: objects.iter().map(|&o| Vec2::from(o)).collect(),
-            },
-            carried,
-        },
-    };
-    let mut out = vec![frame(0.0, agent, &objects, None)];
+    let mut out = vec![Frame {
+        time: 0.0,
+        pose: state.clone().into(),
+    }];
     for seg in &plan.segments {
         let (path, carry) = match seg {
             Segment::Move { path } => (path, None),
@@ -56,12 +48,18 @@ pub fn frames(puzzle: &Puzzle, plan: &Plan, dt: f64) -> Vec<Frame> {
             let steps = ((len / SPEED / dt).ceil() as usize).max(1);
             for k in 1..=steps {
                 let f = k as f64 / steps as f64;
-                agent = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
+                state.agent = Vec2::new(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]));
                 if let Some((i, g)) = carry {
-                    objects[i] = [agent[0] + g[0], agent[1] + g[1]];
+                    state.objects[i] = state.agent + Vec2::from(g);
                 }
                 t += len / SPEED / steps as f64;
-                out.push(frame(t, agent, &objects, carry.map(|c| c.0)));
+                out.push(Frame {
+                    time: t,
+                    pose: Pose {
+                        state: state.clone(),
+                        carried: carry.map(|c| c.0),
+                    },
+                });
             }
         }
     }
