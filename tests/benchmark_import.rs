@@ -231,3 +231,44 @@ fn stray_bracket_in_maze_easy_is_tolerated_with_a_warning() {
         .expect("wall8_h imported");
     assert!(close2(w.shape.center, [-1.75, 1.0]));
 }
+
+/// A scene in the style later planners publish for these puzzles, written here at run time
+/// beside nothing of the project: it includes the benchmark's base file with robotic 0.4's
+/// `Include: <..>`, quotes its transformations, defines `camera_gl` a second time with a tilted
+/// pose, and has an agent of radius 0.15 with limits in the benchmark's order.
+#[test]
+fn a_later_planners_style_scene_over_the_benchmark_base_imports_and_solves() {
+    let Some(dir) = common::benchmarks() else {
+        return;
+    };
+    let base = dir.join("puzzles/base-walls-min.g");
+    let tmp = std::env::temp_dir().join(format!("subgoal-later-style-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).expect("temp dir");
+    let scene = format!(
+        "Include: <{}>\n\
+         egoJoint (world) {{ Q:[0 0 .1] }}\n\
+         ego (egoJoint) {{ shape:ssCylinder, size:[.2 .15 .02], logical:{{ gripper }}, limits:[-4 4 -4 4], joint:transXY, contact:1, Q:\"t(0.5 -0.5 0)\" }}\n\
+         goal (floor) {{ shape:ssBox, Q:\"t(-1.6 1.6 .0)\", size:[.2 .2 .1 .005], contact:0, logical:{{ table }} }}\n\
+         wall_a (world) {{ shape:ssBox, Q:\"t(-0.6 0.9 0.2) d(20 0 0 1)\", size:[1.6 .1 .4 .02], contact:1 }}\n\
+         obj (floor) {{ shape:ssBox, Q:\"t(1.2 1.2 .15)\", size:[.25 .25 .2 .02], logical:{{ object }}, joint:rigid, contact:1 }}\n\
+         camera_gl (world) {{ Q:\"t(0 0 16) d(180 1 0 0)\", shape:camera, width:600, height:600 }}\n",
+        base.display()
+    );
+    let path = tmp.join("later-style.g");
+    std::fs::write(&path, scene).expect("writes");
+    let loaded = puzzle::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let p = loaded.puzzle;
+    assert_eq!(p.agent.radius, 0.15);
+    assert_eq!(p.agent.limits, [-4.0, 4.0, -4.0, 4.0]);
+    assert_eq!(p.goal.center, [-1.6, 1.6]);
+    assert_eq!(p.walls.len(), 5);
+    let rai = loaded.rai.expect("a .g file");
+    assert_eq!(rai.read_as, puzzle::rai::ReadAs::Mixed);
+    let mut s =
+        subgoal::search::ForwardSearch::new(p.clone(), subgoal::search::Preset::RndFpr.config(), 0);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    let subgoal::search::Status::Solved(plan) = s.run(Some(deadline), |_| {}).clone() else {
+        panic!("not solved: {:?}", s.counts())
+    };
+    subgoal::plan::validate(&p, &plan).expect("the plan validates");
+}

@@ -102,7 +102,11 @@ fn accepted_is_sound(p: &Puzzle) {
     let t = puzzle::to_toml_string(p).expect("writes TOML");
     let back = puzzle::from_toml_str(&t, Path::new("again.toml")).expect("reloads");
     assert_eq!(&back, p);
-    let _ = rai::import_str(&rai::to_g_string(p), Path::new("again.g")).expect("re-imports");
+    for d in [rai::Dialect::Robotic, rai::Dialect::Benchmark] {
+        let back =
+            rai::import_str(&rai::to_g_string(p, d), Path::new("again.g")).expect("re-imports");
+        assert_eq!(&back.puzzle, p, "{d:?}");
+    }
 }
 
 fn inputs() -> (Vec<(PathBuf, String)>, Vec<String>) {
@@ -129,7 +133,7 @@ proptest! {
         if scenes.is_empty() {
             // Without the benchmark folder, mutate exports of the project's own puzzles.
             let p = puzzle::from_toml_str(&tomls[which % tomls.len()], Path::new("own.toml")).expect("own puzzle");
-            let text = apply(&rai::to_g_string(&p), &edits);
+            let text = apply(&rai::to_g_string(&p, rai::Dialect::default()), &edits);
             if let Ok(i) = rai::import_str(&text, Path::new("mutated.g")) { accepted_is_sound(&i.puzzle) }
             return Ok(());
         }

@@ -18,12 +18,26 @@ fn toml_roundtrip(p: &Puzzle, what: &str) {
     );
 }
 
+/// Exports `p` in both dialects and imports each back; both must give the same puzzle, read
+/// as the dialect it was written in.
 fn g_roundtrip(p: &Puzzle, what: &str) -> Puzzle {
-    let text = rai::to_g_string(p);
-    let back = rai::import_str(&text, Path::new("roundtrip.g"))
-        .unwrap_or_else(|e| panic!("{what}: {e}\n{text}"));
-    assert!(back.warnings.is_empty(), "{what}: {:?}", back.warnings);
-    back.puzzle
+    let mut backs = Vec::new();
+    for (dialect, read_as) in [
+        (rai::Dialect::Robotic, rai::ReadAs::Robotic),
+        (rai::Dialect::Benchmark, rai::ReadAs::Benchmark),
+    ] {
+        let text = rai::to_g_string(p, dialect);
+        let back = rai::import_str(&text, Path::new("roundtrip.g"))
+            .unwrap_or_else(|e| panic!("{what} ({dialect:?}): {e}\n{text}"));
+        assert!(back.warnings.is_empty(), "{what}: {:?}", back.warnings);
+        assert_eq!(back.read_as, read_as, "{what}: {dialect:?}");
+        backs.push(back.puzzle);
+    }
+    assert_eq!(
+        backs[0], backs[1],
+        "{what}: the two dialects import differently"
+    );
+    backs.remove(0)
 }
 
 #[test]
@@ -109,4 +123,28 @@ fn awkward_names_rotations_and_tied_subgoals_survive_g_export() {
     let mut expect = p.clone();
     expect.walls.last_mut().expect("has walls").shape.angle = tilted.shape.angle;
     assert_eq!(back, expect);
+}
+
+#[test]
+fn plan_json_reads_back_bit_for_bit() {
+    use subgoal::search::{ForwardSearch, Preset, Status};
+    let p = puzzle::load(&common::own("walled-goal"))
+        .expect("loads")
+        .puzzle;
+    let mut s = ForwardSearch::new(p, Preset::RndFpr.config(), 1);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    let Status::Solved(plan) = s.run(Some(deadline), |_| {}).clone() else {
+        panic!("walled-goal not solved")
+    };
+    let text = plan.to_json_string();
+    let back = subgoal::plan::Plan::from_json_str(&text, Path::new("plan.json")).expect("reads");
+    assert_eq!(back, plan, "every coordinate must read back exactly");
+    assert_eq!(back.to_json_string(), text);
+    // Numbers whose shortest decimal form the fast parser used to round wrongly.
+    let tricky = "{\"format\": 1, \"segments\": [{\"kind\": \"move\", \"path\": [[0.30000000000000004, 2.2250738585072014e-308], [1.7976931348623157e308, 0.1]]}]}";
+    let t = subgoal::plan::Plan::from_json_str(tricky, Path::new("t.json")).expect("reads");
+    assert_eq!(
+        t.segments[0].path()[0],
+        [0.30000000000000004, 2.2250738585072014e-308]
+    );
 }

@@ -158,7 +158,9 @@ impl Document {
                 self.path = Some(path.to_path_buf());
                 self.saved = Some(self.puzzle.clone());
             }
-            puzzle::Format::Rai => puzzle::save_g(&self.puzzle, path)?,
+            puzzle::Format::Rai => {
+                puzzle::save_g(&self.puzzle, path, puzzle::rai::Dialect::default())?
+            }
         }
         Ok(())
     }

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use subgoal::puzzle::{self, Puzzle};
+use subgoal::puzzle::Puzzle;
 
 /// Check puzzle files (.toml or .g) and print a one-line summary of each.
 ///
@@ -16,6 +16,12 @@ pub struct Args {
     /// Puzzle files to check.
     #[arg(required = true)]
     files: Vec<PathBuf>,
+    /// Also list what was read but ignored (a .g file's visual-only frames, duplicates, edits)
+    /// and how the agent's limits were read.
+    #[arg(short, long)]
+    verbose: bool,
+    #[command(flatten)]
+    load: super::load::LoadArgs,
 }
 
 fn fmt2(p: [f64; 2]) -> String {
@@ -47,10 +53,18 @@ pub fn summary(p: &Puzzle) -> String {
 pub fn run(args: Args) -> anyhow::Result<u8> {
     let mut bad = 0;
     for f in &args.files {
-        match puzzle::load(f) {
+        match args.load.load(f) {
             Ok(l) => {
-                super::print_warnings(&l.warnings);
-                println!("{}: ok: {}", f.display(), summary(&l.puzzle));
+                if args.verbose {
+                    for n in &l.notes {
+                        eprintln!("note: {n}");
+                    }
+                }
+                let dialect = l
+                    .rai
+                    .as_ref()
+                    .map_or(String::new(), |r| format!("; read as {}", r.read_as));
+                println!("{}: ok: {}{dialect}", f.display(), summary(&l.puzzle));
             }
             Err(e) => {
                 bad += 1;

@@ -7,6 +7,7 @@ mod convert;
 mod edit;
 mod generate;
 mod interrupt;
+mod load;
 mod recording;
 mod render;
 mod replay;

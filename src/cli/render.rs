@@ -15,6 +15,8 @@ use std::path::PathBuf;
 pub struct Args {
     /// The puzzle (.toml or .g).
     puzzle: PathBuf,
+    #[command(flatten)]
+    load: super::load::LoadArgs,
     /// A plan for it (JSON, docs/plan-format.md).
     #[arg(long)]
     plan: Option<PathBuf>,
@@ -61,8 +63,7 @@ fn parse_size(s: &str) -> Result<[u32; 2], String> {
 pub fn run(args: Args) -> anyhow::Result<u8> {
     use subgoal::plan::{Plan, validate};
     use subgoal::render;
-    let loaded = subgoal::puzzle::load(&args.puzzle)?;
-    super::print_warnings(&loaded.warnings);
+    let loaded = args.load.load(&args.puzzle)?;
     let p = loaded.puzzle;
     let plan = match &args.plan {
         Some(path) => {

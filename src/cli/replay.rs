@@ -16,6 +16,8 @@ use subgoal::puzzle;
 pub struct Args {
     /// The puzzle (.toml or .g).
     puzzle: PathBuf,
+    #[command(flatten)]
+    load: super::load::LoadArgs,
     /// The plan (JSON).
     #[arg(long)]
     plan: PathBuf,
@@ -25,8 +27,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> anyhow::Result<u8> {
-    let loaded = puzzle::load(&args.puzzle)?;
-    super::print_warnings(&loaded.warnings);
+    let loaded = args.load.load(&args.puzzle)?;
     let p = loaded.puzzle;
     let plan = Plan::load(&args.plan)?;
     if let Err(e) = validate(&p, &plan) {

@@ -5,7 +5,6 @@ use std::time::{Duration, Instant};
 
 use subgoal::motion::Planner;
 use subgoal::plan::{Plan, Segment, validate};
-use subgoal::puzzle;
 use subgoal::search::{ForwardSearch, Method, SearchConfig, Status};
 
 /// Solve a puzzle (.toml or .g) and print the plan as actions.
@@ -19,6 +18,8 @@ use subgoal::search::{ForwardSearch, Method, SearchConfig, Status};
 pub struct Args {
     /// The puzzle (.toml or .g).
     puzzle: PathBuf,
+    #[command(flatten)]
+    load: super::load::LoadArgs,
     /// Where subgoals come from: rnd, btl, hum, or mbts for the baseline alone.
     #[arg(long, value_enum, default_value_t = Method::Rnd)]
     method: Method,
@@ -57,15 +58,13 @@ pub struct Args {
 
 /// The search configuration the flags describe.
 fn config(args: &Args) -> SearchConfig {
-    let mut cfg = SearchConfig {
-        method: args.method,
-        filter: !args.no_filter,
-        prio: !args.no_prio,
-        reject: !args.no_reject,
-        ..SearchConfig::default()
-    };
-    cfg.sub.motion.planner = args.planner;
-    cfg
+    SearchConfig::with_switches(
+        args.method,
+        !args.no_filter,
+        !args.no_prio,
+        !args.no_reject,
+        args.planner,
+    )
 }
 
 fn describe(plan: &Plan) -> Vec<String> {
@@ -97,8 +96,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             args.timeout
         );
     }
-    let loaded = puzzle::load(&args.puzzle)?;
-    super::print_warnings(&loaded.warnings);
+    let loaded = args.load.load(&args.puzzle)?;
     let mut p = loaded.puzzle;
     if let Some(d) = &args.demos {
         subgoal::puzzle::Demos::load(d)?.apply(&mut p, d)?;

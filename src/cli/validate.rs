@@ -3,7 +3,6 @@
 use std::path::PathBuf;
 
 use subgoal::plan::{self, Plan};
-use subgoal::puzzle;
 
 /// Re-check a plan (JSON, see docs/plan-format.md) against a puzzle with the independent
 /// validator.
@@ -17,14 +16,15 @@ use subgoal::puzzle;
 pub struct Args {
     /// The puzzle (.toml or .g).
     puzzle: PathBuf,
+    #[command(flatten)]
+    load: super::load::LoadArgs,
     /// The plan file.
     #[arg(long)]
     plan: PathBuf,
 }
 
 pub fn run(args: Args) -> anyhow::Result<u8> {
-    let loaded = puzzle::load(&args.puzzle)?;
-    super::print_warnings(&loaded.warnings);
+    let loaded = args.load.load(&args.puzzle)?;
     let plan = Plan::load(&args.plan)?;
     match plan::validate(&loaded.puzzle, &plan) {
         Ok(s) => {

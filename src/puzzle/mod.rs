@@ -47,10 +47,27 @@ impl Format {
 pub struct Loaded {
     pub puzzle: Puzzle,
     pub warnings: Vec<String>,
+    /// What was read but ignored, for `-v` (a `.g` file's visual-only frames, say).
+    pub notes: Vec<String>,
+    /// For a `.g` file: what the importer read and decided.
+    pub rai: Option<RaiInfo>,
+}
+
+/// What the `.g` importer read and decided about a file.
+#[derive(Debug, Clone)]
+pub struct RaiInfo {
+    pub read_as: rai::ReadAs,
+    pub limits: Option<rai::LimitsChoice>,
+    pub sources: rai::Sources,
 }
 
 /// Loads and validates a puzzle from a `.toml` or `.g` file.
 pub fn load(path: &Path) -> Result<Loaded, LoadError> {
+    load_with(path, &rai::ImportOptions::default())
+}
+
+/// [`load`] with options for `.g` files (ignored for `.toml`).
+pub fn load_with(path: &Path, opts: &rai::ImportOptions) -> Result<Loaded, LoadError> {
     match Format::of(path)? {
         Format::Toml => {
             let text = std::fs::read_to_string(path)
@@ -58,13 +75,21 @@ pub fn load(path: &Path) -> Result<Loaded, LoadError> {
             Ok(Loaded {
                 puzzle: from_toml_str(&text, path)?,
                 warnings: Vec::new(),
+                notes: Vec::new(),
+                rai: None,
             })
         }
         Format::Rai => {
-            let imported = rai::import_file(path)?;
+            let imported = rai::import_file_with(path, opts)?;
             Ok(Loaded {
                 puzzle: imported.puzzle,
                 warnings: imported.warnings,
+                notes: imported.notes,
+                rai: Some(RaiInfo {
+                    read_as: imported.read_as,
+                    limits: imported.limits,
+                    sources: imported.sources,
+                }),
             })
         }
     }
@@ -81,6 +106,8 @@ pub fn load_draft(path: &Path) -> Result<Loaded, LoadError> {
             Ok(Loaded {
                 puzzle,
                 warnings: problem.map(|e| e.to_string()).into_iter().collect(),
+                notes: Vec::new(),
+                rai: None,
             })
         }
         Format::Rai => load(path),
@@ -95,8 +122,8 @@ pub fn save_toml(puzzle: &Puzzle, path: &Path) -> Result<(), LoadError> {
         .map_err(|e| LoadError::file(path, format!("cannot write: {e}")))
 }
 
-/// Saves a puzzle as a RAI `.g` scene (atomically).
-pub fn save_g(puzzle: &Puzzle, path: &Path) -> Result<(), LoadError> {
-    crate::fsutil::write_atomic(path, rai::to_g_string(puzzle).as_bytes())
+/// Saves a puzzle as a RAI `.g` scene in `dialect` (atomically).
+pub fn save_g(puzzle: &Puzzle, path: &Path, dialect: rai::Dialect) -> Result<(), LoadError> {
+    crate::fsutil::write_atomic(path, rai::to_g_string(puzzle, dialect).as_bytes())
         .map_err(|e| LoadError::file(path, format!("cannot write: {e}")))
 }

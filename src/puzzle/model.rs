@@ -83,8 +83,9 @@ pub struct HumSubgoal {
 }
 
 /// A whole puzzle. Build one with a loader or by hand, then call
-/// [`Puzzle::validate`](crate::puzzle::Puzzle::validate) before planning with it.
-#[derive(Debug, Clone, PartialEq)]
+/// [`Puzzle::validate`](crate::puzzle::Puzzle::validate) before planning with it. Serialised
+/// as plain JSON by `subgoal import --json` (the files themselves are TOML or `.g`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Puzzle {
     /// A short human-readable name.
     pub name: String,

@@ -227,6 +227,26 @@ impl Default for SearchConfig {
 }
 
 impl SearchConfig {
+    /// The configuration `subgoal solve` and the Python `solve` build from their switches:
+    /// `method` with Filter, Prio and Reject on or off, motion by `planner`, all else default.
+    pub fn with_switches(
+        method: Method,
+        filter: bool,
+        prio: bool,
+        reject: bool,
+        planner: crate::motion::Planner,
+    ) -> SearchConfig {
+        let mut cfg = SearchConfig {
+            method,
+            filter,
+            prio,
+            reject,
+            ..SearchConfig::default()
+        };
+        cfg.sub.motion.planner = planner;
+        cfg
+    }
+
     /// The name of this configuration's method and switches, e.g. `rnd-fpr` (the preset's name
     /// where it is one; `btl-r` for Btl without Filter and Prio; `mbts` for the baseline).
     pub fn name(&self) -> String {

@@ -1,9 +1,15 @@
-//! Writes a [`Puzzle`] as a `.g` scene in the benchmark's dialect; importing the result gives
-//! back the same puzzle (names, shapes, colours, agent, goal and Hum subgoals).
+//! Writes a [`Puzzle`] as a `.g` scene in either dialect ([`Dialect`]); importing the result
+//! gives back the same puzzle (names, shapes, colours, agent, goal and Hum subgoals).
+//!
+//! The dialects differ in two lines only: the camera's pose (a quoted transformation for
+//! robotic 0.4, `<..>` for the benchmark) and the agent's limits (an explicit 2 x 2 matrix
+//! `[xlo ylo; xhi yhi]` for robotic 0.4, per-dof pairs `[xlo xhi ylo yhi]` for the benchmark).
+//! Poses are arrays `[x y z]` or `[x y z qw qx qy qz]` in both, which both read exactly.
 
 use std::collections::HashSet;
 use std::fmt::Write;
 
+use super::dialect::Dialect;
 use super::import::{AGENT_FRAME, GOAL_FRAME, GOAL_OBJECT_FRAME, SUBGOAL_PREFIX};
 use super::pose::yaw_quaternion;
 use crate::puzzle::model::{Color, Puzzle, RoundedBox};
@@ -88,13 +94,17 @@ fn rounded(b: &RoundedBox, height: f64) -> String {
     arr(&[b.size[0], b.size[1], height, b.radius])
 }
 
-/// The `.g` text of a puzzle.
-pub fn to_g_string(p: &Puzzle) -> String {
+/// The `.g` text of a puzzle in `dialect`.
+pub fn to_g_string(p: &Puzzle, dialect: Dialect) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "# {} (written by subgoal; the model's units are meters)",
-        p.name.replace('\n', " ")
+        "# {} (written by subgoal in {}; the model's units are meters)",
+        p.name.replace('\n', " "),
+        match dialect {
+            Dialect::Robotic => "robotic 0.4's dialect",
+            Dialect::Benchmark => "the benchmark's dialect",
+        }
     );
     for line in p.description.lines() {
         let _ = writeln!(out, "# {line}");
@@ -147,7 +157,10 @@ pub fn to_g_string(p: &Puzzle) -> String {
         "{AGENT_FRAME} (egoJoint) {{ shape:ssCylinder, Q:{}, size:[0.2 {} 0.02], color:[0.96875 0.7421875 0.30859375], logical:{{ gripper }}, limits:{}, sampleUniform:1, joint:transXY, contact:1 }}",
         arr(&[p.agent.start[0], p.agent.start[1], 0.0]),
         num(p.agent.radius),
-        arr(&[x0, x1, y0, y1])
+        match dialect {
+            Dialect::Robotic => format!("[{} {}; {} {}]", num(x0), num(y0), num(x1), num(y1)),
+            Dialect::Benchmark => arr(&[x0, x1, y0, y1]),
+        }
     );
     let _ = writeln!(out);
     let _ = writeln!(
@@ -194,9 +207,13 @@ pub fn to_g_string(p: &Puzzle) -> String {
         );
     }
     let _ = writeln!(out);
+    let camera = match dialect {
+        Dialect::Robotic => "\"t(0 0 20) d(180 0 0 1)\"",
+        Dialect::Benchmark => "<t(0 0 20) d(180 0 0 1)>",
+    };
     let _ = writeln!(
         out,
-        "camera_gl (world) {{ Q:<t(0 0 20) d(180 0 0 1)>, shape:camera, width:600, height:600 }}"
+        "camera_gl (world) {{ Q:{camera}, shape:camera, width:600, height:600 }}"
     );
     out
 }

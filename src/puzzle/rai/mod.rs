@@ -1,16 +1,20 @@
 //! RAI `.g` scenes: reading (with `Include`), importing as a [`Puzzle`](crate::puzzle::Puzzle)
 //! and exporting back.
 
+mod dialect;
 mod export;
 mod import;
+mod lexer;
 mod parse;
 mod pose;
 
+pub use dialect::{Dialect, ImportOptions, LimitsChoice, LimitsOrder, ReadAs, choose_limits_order};
 pub use export::to_g_string;
 pub use import::{
-    AGENT_FRAME, GOAL_FRAME, GOAL_OBJECT_FRAME, Imported, SUBGOAL_PREFIX, puzzle_from_graph,
+    AGENT_FRAME, GOAL_FRAME, GOAL_OBJECT_FRAME, Imported, SUBGOAL_PREFIX, Sources,
+    puzzle_from_graph, puzzle_from_graph_with,
 };
-pub use parse::{Attr, Frame, Graph, Value, parse_graph_str, read_graph};
+pub use parse::{Attr, DialectHints, Frame, Graph, Value, parse_graph_str, read_graph};
 
 use std::path::Path;
 
@@ -18,7 +22,12 @@ use crate::puzzle::error::LoadError;
 
 /// Reads and imports the `.g` scene at `path`.
 pub fn import_file(path: &Path) -> Result<Imported, LoadError> {
-    puzzle_from_graph(read_graph(path)?, path)
+    import_file_with(path, &ImportOptions::default())
+}
+
+/// [`import_file`] with options.
+pub fn import_file_with(path: &Path, opts: &ImportOptions) -> Result<Imported, LoadError> {
+    puzzle_from_graph_with(read_graph(path)?, path, opts)
 }
 
 /// Imports `.g` text as if it were the file `path` (includes resolve relative to it).

@@ -1,12 +1,21 @@
 //! A reader for RAI's `.g` graph files: frames `name (parent) { key:value ... }`, `Include`,
 //! comments, and the value kinds the manipulation-puzzle scenes use.
 //!
+//! Both dialects of this problem class are read (see docs/puzzle-format.md): the benchmark's
+//! (`Include 'file'`, `Q:<t(..)>`) and robotic 0.4's (`Include: <file>`, `Q:"t(..)"`, matrices
+//! `[a b; c d]`, `Edit name { .. }`, `Delete: name`). The reader notes which constructs of each
+//! it met, in [`Graph::hints`].
+//!
+//! Frames defined twice are both kept, as robotic keeps them; `Edit` merges its attributes into
+//! every earlier frame of that name and `Delete:` removes them all, as robotic does.
+//!
 //! The reader is lenient where RAI is (commas optional, `:` or `=`, stray closing brackets
 //! after a value are skipped with a warning) and strict elsewhere: every error names the file
 //! and line.
 
 use std::path::{Path, PathBuf};
 
+use super::lexer::{Lexer, Tok};
 use crate::puzzle::error::LoadError;
 
 /// Deepest `Include` nesting accepted; deeper is taken as a cycle.
@@ -20,11 +29,18 @@ pub enum Value {
     Number(f64),
     /// `[1 2 3]`, commas optional.
     Numbers(Vec<f64>),
+    /// `[1 2; 3 4]`: a matrix, rows separated by `;` (robotic's 2 x n joint limits).
+    Matrix {
+        rows: usize,
+        /// Row-major; every row has the same length.
+        values: Vec<f64>,
+    },
     /// `'text'` or `"text"`.
     Str(String),
     /// A bare word: `ssBox`, `transXY`.
     Ident(String),
-    /// The inside of `<...>`: a transformation such as `t(1 2 0) d(90 0 0 1)`.
+    /// The inside of `<...>`: in the benchmark's dialect a transformation such as
+    /// `t(1 2 0) d(90 0 0 1)` (robotic 0.4 reads it as a file name).
     Transform(String),
     /// A nested set `{ object table }` or `{ a:1 }`.
     Set(Vec<Attr>),
@@ -39,6 +55,8 @@ pub struct Attr {
     pub value: Value,
     /// 1-based line of the key.
     pub line: usize,
+    /// The file of the key when it is not the frame's own (an `Edit` in another file).
+    pub file: Option<PathBuf>,
 }
 
 /// A frame: `name (parent) { attrs }`.
@@ -63,138 +81,24 @@ impl Frame {
 /// Everything read from a file and its includes, in order.
 #[derive(Debug, Default)]
 pub struct Graph {
+    /// The frames in definition order, includes expanded in place and `Edit` / `Delete:`
+    /// applied: the order of robotic's `Config.getFrames()`.
     pub frames: Vec<Frame>,
     /// Problems that were tolerated, each with its place.
     pub warnings: Vec<String>,
+    /// What was read that has no bearing on the puzzle (shown under `-v`), each with its place.
+    pub notes: Vec<String>,
+    /// Constructs met that belong to one dialect only.
+    pub hints: DialectHints,
 }
 
-#[derive(Debug, Clone, PartialEq)]
-enum Tok {
-    Word(String),
-    Num(f64),
-    Str(String),
-    Transform(String),
-    Punct(char),
-}
-
-struct Lexer<'a> {
-    chars: std::iter::Peekable<std::str::CharIndices<'a>>,
-    text: &'a str,
-    line: usize,
-}
-
-fn is_word_char(c: char) -> bool {
-    c.is_alphanumeric() || matches!(c, '_' | '-' | '.' | '/' | '+')
-}
-
-impl<'a> Lexer<'a> {
-    fn new(text: &'a str) -> Self {
-        Self {
-            chars: text.char_indices().peekable(),
-            text,
-            line: 1,
-        }
-    }
-
-    /// The next token with its line, `Ok(None)` at the end.
-    fn next(&mut self) -> Result<Option<(Tok, usize)>, (usize, String)> {
-        loop {
-            let Some(&(i, c)) = self.chars.peek() else {
-                return Ok(None);
-            };
-            match c {
-                '\n' => {
-                    self.line += 1;
-                    self.chars.next();
-                }
-                c if c.is_whitespace() => {
-                    self.chars.next();
-                }
-                '#' => {
-                    while let Some(&(_, c)) = self.chars.peek() {
-                        if c == '\n' {
-                            break;
-                        }
-                        self.chars.next();
-                    }
-                }
-                '\'' | '"' => {
-                    let line = self.line;
-                    self.chars.next();
-                    let mut s = String::new();
-                    loop {
-                        match self.chars.next() {
-                            Some((_, q)) if q == c => break,
-                            Some((_, '\\')) => match self.chars.next() {
-                                Some((_, 'n')) => s.push('\n'),
-                                Some((_, e)) if e != '\n' => s.push(e),
-                                _ => return Err((line, "string not closed on its line".into())),
-                            },
-                            Some((_, '\n')) => {
-                                return Err((line, "string not closed on its line".into()));
-                            }
-                            Some((_, ch)) => s.push(ch),
-                            None => {
-                                return Err((
-                                    line,
-                                    "string not closed before the end of the file".into(),
-                                ));
-                            }
-                        }
-                    }
-                    return Ok(Some((Tok::Str(s), line)));
-                }
-                '<' => {
-                    let line = self.line;
-                    self.chars.next();
-                    let mut s = String::new();
-                    loop {
-                        match self.chars.next() {
-                            Some((_, '>')) => break,
-                            Some((_, '\n')) => {
-                                self.line += 1;
-                                s.push(' ');
-                            }
-                            Some((_, ch)) => s.push(ch),
-                            None => {
-                                return Err((
-                                    line,
-                                    "'<' not closed by '>' before the end of the file".into(),
-                                ));
-                            }
-                        }
-                    }
-                    return Ok(Some((Tok::Transform(s), line)));
-                }
-                '{' | '}' | '(' | ')' | '[' | ']' | ':' | '=' | ',' | ';' => {
-                    self.chars.next();
-                    return Ok(Some((Tok::Punct(c), self.line)));
-                }
-                c if is_word_char(c) => {
-                    let start = i;
-                    let mut end = i;
-                    while let Some(&(j, ch)) = self.chars.peek() {
-                        if !is_word_char(ch) {
-                            break;
-                        }
-                        end = j + ch.len_utf8();
-                        self.chars.next();
-                    }
-                    let w = &self.text[start..end];
-                    let looks_numeric = w.starts_with(|c: char| c.is_ascii_digit())
-                        || (w.len() > 1
-                            && w.starts_with(['-', '+', '.'])
-                            && w[1..].starts_with(|c: char| c.is_ascii_digit() || c == '.'));
-                    let tok = match (looks_numeric, w.parse::<f64>()) {
-                        (true, Ok(x)) => Tok::Num(x),
-                        _ => Tok::Word(w.to_string()),
-                    };
-                    return Ok(Some((tok, self.line)));
-                }
-                other => return Err((self.line, format!("unexpected character '{other}'"))),
-            }
-        }
-    }
+/// Where constructs of one dialect only were met: `file:line: construct`.
+#[derive(Debug, Default, Clone)]
+pub struct DialectHints {
+    /// The benchmark's (robotic before 0.4): `Include 'file'`, `Q:<t(..)>`.
+    pub benchmark: Vec<String>,
+    /// robotic 0.4's: `Include: <file>`, `Q:"t(..)"`, `[a; b]` matrices, `Edit`, `Delete:`.
+    pub robotic: Vec<String>,
 }
 
 /// The tokens of a file, all at once (the files are small).
@@ -258,6 +162,55 @@ impl<'a> Parser<'a> {
         Err(err(self.path, self.line(), field, msg))
     }
 
+    /// The frame name after a keyword (`Edit`, `Delete:`), or an error saying what was expected.
+    fn name_after(&mut self, keyword: &str, line: usize, what: &str) -> Result<String, LoadError> {
+        match self.bump() {
+            Some(Tok::Word(n)) | Some(Tok::Str(n)) => Ok(n),
+            _ => Err(err(
+                self.path,
+                line,
+                Some(keyword.into()),
+                format!("expected {what}"),
+            )),
+        }
+    }
+
+    /// What follows a frame's name: `(parents)` and `{ attrs }`, both optional.
+    fn frame_rest(
+        &mut self,
+        name: &str,
+        line: usize,
+        warnings: &mut Vec<String>,
+    ) -> Result<(Vec<String>, Vec<Attr>), LoadError> {
+        let mut parents = Vec::new();
+        if self.eat('(') {
+            loop {
+                match self.bump() {
+                    Some(Tok::Word(w)) | Some(Tok::Str(w)) => parents.push(w),
+                    Some(Tok::Punct(',')) => {}
+                    Some(Tok::Punct(')')) => break,
+                    other => {
+                        let found = other
+                            .as_ref()
+                            .map_or("the end of the file".to_string(), describe);
+                        return Err(err(
+                            self.path,
+                            line,
+                            Some(format!("frame '{name}'")),
+                            format!("expected a parent name or ')', found {found}"),
+                        ));
+                    }
+                }
+            }
+        }
+        let attrs = if self.eat('{') {
+            self.attrs(name, warnings)?
+        } else {
+            Vec::new()
+        };
+        Ok((parents, attrs))
+    }
+
     /// Attributes up to the closing `}` (consumed).
     fn attrs(&mut self, frame: &str, warnings: &mut Vec<String>) -> Result<Vec<Attr>, LoadError> {
         let mut out = Vec::new();
@@ -284,7 +237,12 @@ impl<'a> Parser<'a> {
                     } else {
                         Value::Flag
                     };
-                    out.push(Attr { key, value, line });
+                    out.push(Attr {
+                        key,
+                        value,
+                        line,
+                        file: None,
+                    });
                 }
                 Some(t) => {
                     return Err(err(
@@ -314,11 +272,20 @@ impl<'a> Parser<'a> {
             Some(Tok::Punct('{')) => Ok(Value::Set(self.attrs(frame, warnings)?)),
             Some(Tok::Punct('[')) => {
                 let mut xs = Vec::new();
+                // Row lengths of a `;`-separated matrix, the last row still open.
+                let mut rows: Vec<usize> = Vec::new();
                 loop {
                     match self.bump() {
                         Some(Tok::Num(x)) => xs.push(x),
-                        Some(Tok::Punct(',' | ';')) => {}
-                        Some(Tok::Punct(']')) => return Ok(Value::Numbers(xs)),
+                        Some(Tok::Punct(',')) => {}
+                        Some(Tok::Punct(';')) => rows.push(xs.len()),
+                        Some(Tok::Punct(']')) => {
+                            if rows.is_empty() {
+                                return Ok(Value::Numbers(xs));
+                            }
+                            rows.push(xs.len());
+                            return matrix(&rows, xs).map_err(|m| err(self.path, line, field(), m));
+                        }
                         Some(t) => {
                             return Err(err(
                                 self.path,
@@ -380,6 +347,81 @@ impl<'a> Parser<'a> {
     }
 }
 
+/// `Delete: name` at `here`: removes every frame of that name read so far, as robotic does.
+fn delete(g: &mut Graph, name: &str, here: &str) {
+    g.hints.robotic.push(format!("{here}: Delete: {name}"));
+    let before = g.frames.len();
+    g.frames.retain(|f| f.name != name);
+    match before - g.frames.len() {
+        0 => g.warnings.push(format!(
+            "{here}: Delete: no frame '{name}' defined before this line; nothing deleted"
+        )),
+        n => g
+            .notes
+            .push(format!("{here}: Delete: removed {n} frame(s) '{name}'")),
+    }
+}
+
+/// `Edit name (parents) { attrs }` at `here` in `path`: merges the attributes into every frame of
+/// that name read so far (later keys win) and sets the parent if one is given, as robotic does.
+fn edit(
+    g: &mut Graph,
+    name: &str,
+    parents: Vec<String>,
+    attrs: Vec<Attr>,
+    path: &Path,
+    here: &str,
+) {
+    g.hints.robotic.push(format!("{here}: Edit {name}"));
+    let mut hit = 0;
+    for f in g.frames.iter_mut().filter(|f| f.name == name) {
+        hit += 1;
+        if !parents.is_empty() {
+            f.parents = parents.clone();
+        }
+        let own = f.file == path;
+        f.attrs.extend(attrs.iter().cloned().map(|mut a| {
+            if !own {
+                a.file = Some(path.to_path_buf());
+            }
+            a
+        }));
+    }
+    if hit == 0 {
+        g.warnings.push(format!(
+            "{here}: Edit: no frame '{name}' defined before this line; nothing edited"
+        ));
+    } else {
+        g.notes
+            .push(format!("{here}: Edit: changed {hit} frame(s) '{name}'"));
+    }
+}
+
+/// A matrix from its values and the running counts at each row end; rows must be equal.
+fn matrix(ends: &[usize], values: Vec<f64>) -> Result<Value, String> {
+    let mut start = 0;
+    let mut width = None;
+    for &end in ends {
+        let n = end - start;
+        if n == 0 && end == values.len() && width.is_some() {
+            break; // a trailing ';' before ']'
+        }
+        match width {
+            None => width = Some(n),
+            Some(w) if w != n => {
+                return Err(format!(
+                    "a matrix's rows must have the same length: one has {w} numbers, another {n}"
+                ));
+            }
+            Some(_) => {}
+        }
+        start = end;
+    }
+    let w = width.unwrap_or(0);
+    let rows = values.len().checked_div(w).unwrap_or(0);
+    Ok(Value::Matrix { rows, values })
+}
+
 fn describe(t: &Tok) -> String {
     match t {
         Tok::Word(w) => format!("'{w}'"),
@@ -432,18 +474,30 @@ fn parse_into(text: &str, path: &Path, g: &mut Graph, depth: usize) -> Result<()
     };
     while let Some(tok) = p.peek().cloned() {
         let line = p.line();
+        let here = || format!("{}:{line}", path.display());
         match tok {
             Tok::Word(w) if w == "Include" => {
                 p.bump();
-                p.eat(':');
-                p.eat('=');
-                let Some(Tok::Str(file)) = p.bump() else {
-                    return Err(err(
-                        path,
-                        line,
-                        Some("Include".into()),
-                        "expected a quoted file name after Include",
-                    ));
+                let _ = p.eat(':') || p.eat('=');
+                let file = match p.bump() {
+                    Some(Tok::Str(f)) => {
+                        g.hints.benchmark.push(format!("{}: Include '{f}'", here()));
+                        f
+                    }
+                    Some(Tok::Transform(f)) => {
+                        g.hints
+                            .robotic
+                            .push(format!("{}: Include: <{}>", here(), f.trim()));
+                        f.trim().to_string()
+                    }
+                    _ => {
+                        return Err(err(
+                            path,
+                            line,
+                            Some("Include".into()),
+                            "expected a file name after Include: <file> or 'file'",
+                        ));
+                    }
                 };
                 if depth >= MAX_INCLUDE_DEPTH {
                     return Err(err(
@@ -458,6 +512,29 @@ fn parse_into(text: &str, path: &Path, g: &mut Graph, depth: usize) -> Result<()
                 let base = path.parent().unwrap_or(Path::new(""));
                 read_into(&base.join(&file), g, depth + 1, Some((path, line)))?;
             }
+            Tok::Word(w) if w == "Delete" => {
+                p.bump();
+                if !(p.eat(':') || p.eat('=')) {
+                    return Err(err(
+                        path,
+                        line,
+                        Some("Delete".into()),
+                        "expected 'Delete: name' (robotic reads no other form)",
+                    ));
+                }
+                let name = p.name_after("Delete", line, "the name of the frame to delete")?;
+                delete(g, &name, &here());
+            }
+            Tok::Word(w) if w == "Edit" => {
+                p.bump();
+                let name = p.name_after(
+                    "Edit",
+                    line,
+                    "the name of the frame to edit: Edit name { key:value }",
+                )?;
+                let (parents, attrs) = p.frame_rest(&name, line, &mut g.warnings)?;
+                edit(g, &name, parents, attrs, path, &here());
+            }
             Tok::Word(_) | Tok::Str(_) | Tok::Punct('(') | Tok::Punct('{') => {
                 let name = match tok {
                     Tok::Word(w) | Tok::Str(w) => {
@@ -466,32 +543,16 @@ fn parse_into(text: &str, path: &Path, g: &mut Graph, depth: usize) -> Result<()
                     }
                     _ => String::new(),
                 };
-                let mut parents = Vec::new();
-                if p.eat('(') {
-                    loop {
-                        match p.bump() {
-                            Some(Tok::Word(w)) | Some(Tok::Str(w)) => parents.push(w),
-                            Some(Tok::Punct(',')) => {}
-                            Some(Tok::Punct(')')) => break,
-                            other => {
-                                let found = other
-                                    .as_ref()
-                                    .map_or("the end of the file".to_string(), describe);
-                                return Err(err(
-                                    path,
-                                    line,
-                                    Some(format!("frame '{name}'")),
-                                    format!("expected a parent name or ')', found {found}"),
-                                ));
-                            }
-                        }
-                    }
+                let (parents, attrs) = p.frame_rest(&name, line, &mut g.warnings)?;
+                if let Some(first) = g.frames.iter().find(|f| f.name == name && !name.is_empty()) {
+                    g.notes.push(format!(
+                        "{}: frame '{name}' defined a second time (first at {}:{}): both are \
+                         kept, as robotic keeps them; a parent named '{name}' is the first",
+                        here(),
+                        first.file.display(),
+                        first.line
+                    ));
                 }
-                let attrs = if p.eat('{') {
-                    p.attrs(&name, &mut g.warnings)?
-                } else {
-                    Vec::new()
-                };
                 g.frames.push(Frame {
                     name,
                     parents,

@@ -1,4 +1,5 @@
-//! Frame poses of `.g` files: `Q:`/`X:` as arrays or `<t(..) d(..) q(..)>` transformations.
+//! Frame poses of `.g` files: `Q:`/`X:` as arrays, or transformation strings (`<t(..) d(..)>` in
+//! the benchmark's dialect, `"t(..) d(..)"` in robotic 0.4's).
 
 use nalgebra::{Isometry3, Quaternion, Translation3, Unit, UnitQuaternion, Vector3};
 
@@ -28,9 +29,13 @@ fn quaternion(w: f64, x: f64, y: f64, z: f64) -> Result<UnitQuaternion<f64>, Str
     Ok(UnitQuaternion::from_quaternion(q))
 }
 
-/// Reads a transformation string (the inside of `<...>`): a sequence of `t(x y z)` translations,
-/// `d(deg ax ay az)` rotations by degrees about an axis, `q(w x y z)` quaternions, applied left
-/// to right in the frame built so far.
+/// Reads a transformation string (the inside of `<...>` or of quotes): a sequence of operations
+/// applied left to right in the frame built so far, as RAI applies them:
+/// `t(x y z)` translates (m); `d(deg ax ay az)` rotates by degrees about an axis;
+/// `r(rad ax ay az)` likewise by radians; `q(w x y z)` rotates by a quaternion (normalised);
+/// `E(roll pitch yaw)` rotates by Rx(roll) Ry(pitch) Rz(yaw) (radians, that order).
+/// Any other operation is an error naming it (RAI itself warns and ignores the rest of the
+/// string).
 pub fn from_transform(s: &str) -> Result<Isometry3<f64>, String> {
     let mut pose = Isometry3::identity();
     let mut rest = s.trim();
@@ -38,10 +43,10 @@ pub fn from_transform(s: &str) -> Result<Isometry3<f64>, String> {
         let op = rest.chars().next().unwrap_or(' ');
         let after = rest[op.len_utf8()..].trim_start();
         let Some(inner) = after.strip_prefix('(') else {
-            return Err(format!("expected '(' after '{op}' in <{s}>"));
+            return Err(format!("expected '(' after '{op}' in '{s}'"));
         };
         let Some(close) = inner.find(')') else {
-            return Err(format!("'(' not closed in <{s}>"));
+            return Err(format!("'(' not closed in '{s}'"));
         };
         let nums: Result<Vec<f64>, _> = inner[..close]
             .split(|c: char| c.is_whitespace() || c == ',')
@@ -49,34 +54,35 @@ pub fn from_transform(s: &str) -> Result<Isometry3<f64>, String> {
             .map(str::parse::<f64>)
             .collect();
         let nums =
-            nums.map_err(|_| format!("'{op}(...)' holds something that is not a number in <{s}>"))?;
+            nums.map_err(|_| format!("'{op}(...)' holds something that is not a number in '{s}'"))?;
         if nums.iter().any(|x| !x.is_finite()) {
-            return Err(format!("non-finite number in <{s}>"));
+            return Err(format!("non-finite number in '{s}'"));
         }
         let step = match (op, nums.as_slice()) {
             ('t', [x, y, z]) => Isometry3::translation(*x, *y, *z),
-            ('d', [deg, ax, ay, az]) => {
-                let axis = Vector3::new(*ax, *ay, *az);
-                if axis.norm() < 1e-12 {
-                    return Err(format!("rotation axis is zero in <{s}>"));
-                }
-                Isometry3::from_parts(
-                    Translation3::identity(),
-                    UnitQuaternion::from_axis_angle(&Unit::new_normalize(axis), deg.to_radians()),
-                )
+            ('d', [deg, ax, ay, az]) => axis_angle(deg.to_radians(), [*ax, *ay, *az], s)?,
+            ('r', [rad, ax, ay, az]) => axis_angle(*rad, [*ax, *ay, *az], s)?,
+            ('E', [roll, pitch, yaw]) => {
+                let about = |axis: Vector3<f64>, a: f64| {
+                    UnitQuaternion::from_axis_angle(&Unit::new_normalize(axis), a)
+                };
+                let r = about(Vector3::x(), *roll)
+                    * about(Vector3::y(), *pitch)
+                    * about(Vector3::z(), *yaw);
+                Isometry3::from_parts(Translation3::identity(), r)
             }
             ('q', [w, x, y, z]) => {
                 Isometry3::from_parts(Translation3::identity(), quaternion(*w, *x, *y, *z)?)
             }
-            ('t' | 'd' | 'q', _) => {
+            ('t' | 'd' | 'r' | 'q' | 'E', _) => {
                 return Err(format!(
-                    "'{op}(...)' has the wrong number of values ({}) in <{s}>",
+                    "'{op}(...)' has the wrong number of values ({}) in '{s}'",
                     nums.len()
                 ));
             }
             _ => {
                 return Err(format!(
-                    "unsupported transformation '{op}' in <{s}> (t, d and q are read)"
+                    "unsupported transformation '{op}(..)' in '{s}' (t, d, r, q and E are read)"
                 ));
             }
         };
@@ -84,6 +90,18 @@ pub fn from_transform(s: &str) -> Result<Isometry3<f64>, String> {
         rest = inner[close + 1..].trim_start();
     }
     Ok(pose)
+}
+
+/// A rotation by `angle` radians about `axis` (any length but zero); `s` names the string.
+fn axis_angle(angle: f64, axis: [f64; 3], s: &str) -> Result<Isometry3<f64>, String> {
+    let axis = Vector3::from(axis);
+    if axis.norm() < 1e-12 {
+        return Err(format!("rotation axis is zero in '{s}'"));
+    }
+    Ok(Isometry3::from_parts(
+        Translation3::identity(),
+        UnitQuaternion::from_axis_angle(&Unit::new_normalize(axis), angle),
+    ))
 }
 
 /// The planar part of a pose: (x, y, yaw). Errors when the frame is tilted so that its z axis is
