@@ -1,0 +1,394 @@
+//! `subgoal.solve`, `subgoal.ForwardSearch` (Alg. 1 one iteration at a time), its events as
+//! dicts, and `subgoal.record`.
+//!
+//! The search runs without the GIL, in slices of at most [`SLICE`], between which pending
+//! signals are checked: Ctrl-C raises `KeyboardInterrupt` within about one slice (or one
+//! iteration, when an iteration takes longer).
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use subgoal::motion::Planner;
+use subgoal::search::{Method, SearchConfig, SearchEvent, Status};
+
+use crate::plan::Plan;
+use crate::puzzle::Puzzle;
+use crate::{PlanError, load_err};
+
+/// Longest stretch the search runs without looking for signals.
+const SLICE: Duration = Duration::from_millis(50);
+
+/// The search configuration from the keyword arguments, as `subgoal solve` builds it from its
+/// flags.
+fn config(
+    method: &str,
+    filter: bool,
+    prio: bool,
+    reject: bool,
+    planner: &str,
+) -> PyResult<SearchConfig> {
+    let method: Method = method
+        .parse()
+        .map_err(|e: subgoal::search::UnknownName| PyValueError::new_err(e.to_string()))?;
+    let planner = <Planner as clap::ValueEnum>::from_str(planner, false).map_err(|_| {
+        PyValueError::new_err(format!(
+            "unknown planner '{planner}': expected one of lattice, rrt"
+        ))
+    })?;
+    Ok(SearchConfig::with_switches(
+        method, filter, prio, reject, planner,
+    ))
+}
+
+/// The puzzle with a demonstration file's Hum subgoals added, if one is given.
+fn with_demos(puzzle: &Puzzle, demos: Option<PathBuf>) -> PyResult<subgoal::puzzle::Puzzle> {
+    let mut p = puzzle.inner.clone();
+    if let Some(d) = demos {
+        subgoal::puzzle::Demos::load(&d)
+            .and_then(|demos| demos.apply(&mut p, &d))
+            .map_err(load_err)?;
+    }
+    Ok(p)
+}
+
+fn status_name(s: &Status) -> &'static str {
+    match s {
+        Status::Solved(_) => "solved",
+        Status::Exhausted => "exhausted",
+        Status::Running => "running",
+    }
+}
+
+fn counts<'py>(
+    py: Python<'py>,
+    s: &subgoal::search::ForwardSearch,
+) -> PyResult<Bound<'py, PyDict>> {
+    let c = s.counts();
+    let d = PyDict::new(py);
+    d.set_item("iterations", c.iterations)?;
+    d.set_item("subproblems", c.subproblems)?;
+    d.set_item("solved_subproblems", c.solved_subproblems)?;
+    d.set_item("solves", c.solves)?;
+    d.set_item("configurations", s.nodes().len())?;
+    d.set_item("motion_queries", c.sub.motion_queries)?;
+    d.set_item("subgoal_time", c.subgoal_time.as_secs_f64())?;
+    Ok(d)
+}
+
+/// What `solve` returns.
+#[pyclass(module = "subgoal", frozen)]
+pub struct SolveResult {
+    /// True when a plan was found (it passed the validator).
+    #[pyo3(get)]
+    solved: bool,
+    /// `"solved"`, `"exhausted"` (no configuration left) or `"timeout"`.
+    #[pyo3(get)]
+    status: &'static str,
+    /// The plan, or None.
+    #[pyo3(get)]
+    plan: Option<Plan>,
+    /// The search's counts: iterations, subproblems, solved_subproblems, solves,
+    /// configurations, motion_queries, subgoal_time (seconds).
+    #[pyo3(get)]
+    counts: Py<PyDict>,
+    /// Seconds the search took.
+    #[pyo3(get)]
+    time: f64,
+    /// The seed the search ran with.
+    #[pyo3(get)]
+    seed: u64,
+}
+
+#[pymethods]
+impl SolveResult {
+    fn __repr__(&self) -> String {
+        match &self.plan {
+            Some(p) => format!(
+                "SolveResult(solved, {} pick-places, {:.3} m, {:.3} s)",
+                p.inner.carries(),
+                p.inner.length(),
+                self.time
+            ),
+            None => format!("SolveResult({}, {:.3} s)", self.status, self.time),
+        }
+    }
+}
+
+/// Plans `puzzle` with the forward subproblem search (or `method="mbts"`, the baseline alone)
+/// and returns a `SolveResult`. The same seed gives the same plan as `subgoal solve --seed`.
+/// `timeout` is in seconds; `demos` is a demonstration file of Hum subgoals; `rerun` a path to
+/// record the search and its plan to, as `subgoal solve --rerun` does.
+#[pyfunction]
+#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "lattice", demos = None, rerun = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn solve(
+    py: Python<'_>,
+    puzzle: &Puzzle,
+    method: &str,
+    seed: u64,
+    timeout: f64,
+    filter: bool,
+    prio: bool,
+    reject: bool,
+    planner: &str,
+    demos: Option<PathBuf>,
+    rerun: Option<PathBuf>,
+) -> PyResult<SolveResult> {
+    if !(timeout.is_finite() && timeout > 0.0) {
+        return Err(PyValueError::new_err(format!(
+            "timeout must be a positive number of seconds, got {timeout}"
+        )));
+    }
+    let cfg = config(method, filter, prio, reject, planner)?;
+    let p = with_demos(puzzle, demos)?;
+    let t0 = Instant::now();
+    let deadline = t0 + Duration::from_secs_f64(timeout);
+    let mut rec = match &rerun {
+        Some(path) => Some(
+            subgoal::recording::Recorder::create(path, &p, Some(cfg.method))
+                .map_err(|e| PyRuntimeError::new_err(e.to_string()))?,
+        ),
+        None => None,
+    };
+    let mut search = subgoal::search::ForwardSearch::new(p.clone(), cfg, seed);
+    search.set_deadline(Some(deadline));
+    let mut interrupted = None;
+    loop {
+        let slice_end = Instant::now() + SLICE;
+        let run: Result<(), String> = py.detach(|| {
+            while *search.status() == Status::Running && Instant::now() < deadline.min(slice_end) {
+                for e in search.step() {
+                    if let Some(r) = rec.as_mut() {
+                        r.on_event(&e, search.nodes()).map_err(|e| e.to_string())?;
+                    }
+                }
+            }
+            Ok(())
+        });
+        run.map_err(PyRuntimeError::new_err)?;
+        if let Err(e) = py.check_signals() {
+            interrupted = Some(e);
+            break;
+        }
+        if *search.status() != Status::Running || Instant::now() >= deadline {
+            break;
+        }
+    }
+    let status = search.status().clone();
+    if let Some(r) = rec.as_mut() {
+        r.finish(search.nodes(), &status)
+            .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    }
+    if let Some(e) = interrupted {
+        return Err(e);
+    }
+    let plan = match &status {
+        Status::Solved(plan) => {
+            subgoal::plan::validate(&p, plan).map_err(|e| {
+                PlanError::new_err(format!("internal error: the plan found is invalid: {e}"))
+            })?;
+            Some(Plan {
+                inner: plan.clone(),
+            })
+        }
+        _ => None,
+    };
+    Ok(SolveResult {
+        solved: plan.is_some(),
+        status: match status {
+            Status::Running => "timeout",
+            ref s => status_name(s),
+        },
+        plan,
+        counts: counts(py, &search)?.unbind(),
+        time: t0.elapsed().as_secs_f64(),
+        seed,
+    })
+}
+
+/// Writes `plan` (a `Plan` or a solved `SolveResult`) for `puzzle` as an animation in a Rerun
+/// file, as `subgoal replay` does; the plan is validated first (`PlanError` if it fails).
+#[pyfunction]
+pub fn record(puzzle: &Puzzle, plan: &Bound<'_, PyAny>, path: PathBuf) -> PyResult<()> {
+    let plan: Plan = if let Ok(p) = plan.cast::<Plan>() {
+        p.get().clone()
+    } else if let Ok(r) = plan.cast::<SolveResult>() {
+        r.get()
+            .plan
+            .clone()
+            .ok_or_else(|| PyValueError::new_err("the result has no plan: it is not solved"))?
+    } else {
+        return Err(pyo3::exceptions::PyTypeError::new_err(
+            "record() takes a Plan or a SolveResult",
+        ));
+    };
+    subgoal::plan::validate(&puzzle.inner, &plan.inner)
+        .map_err(|e| PlanError::new_err(e.to_string()))?;
+    let mut r = subgoal::recording::Recorder::create(&path, &puzzle.inner, None)
+        .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    r.plan(&plan.inner)
+        .and_then(|()| r.close())
+        .map_err(|e| PyRuntimeError::new_err(e.to_string()))
+}
+
+/// The forward search of Alg. 1, stepped from Python: each `step()` runs one iteration and
+/// returns its events as dicts (the same events the editor's stepper and the recorder consume).
+#[pyclass(module = "subgoal")]
+pub struct ForwardSearch {
+    inner: subgoal::search::ForwardSearch,
+    names: Vec<String>,
+}
+
+#[pymethods]
+impl ForwardSearch {
+    #[new]
+    #[pyo3(signature = (puzzle, method = "rnd", seed = 0, filter = true, prio = true, reject = true, planner = "lattice", demos = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        puzzle: &Puzzle,
+        method: &str,
+        seed: u64,
+        filter: bool,
+        prio: bool,
+        reject: bool,
+        planner: &str,
+        demos: Option<PathBuf>,
+    ) -> PyResult<Self> {
+        let cfg = config(method, filter, prio, reject, planner)?;
+        let p = with_demos(puzzle, demos)?;
+        let names = p.objects.iter().map(|o| o.name.clone()).collect();
+        Ok(ForwardSearch {
+            inner: subgoal::search::ForwardSearch::new(p, cfg, seed),
+            names,
+        })
+    }
+
+    /// Runs one iteration (without the GIL) and returns its events: dicts with `kind` (the
+    /// event's name, e.g. `"SubproblemSolved"`), `text` (one line for people) and the event's
+    /// fields (`node`, `object`, `z`, `plan`, ...). An empty list once the search has ended.
+    fn step<'py>(&mut self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        if *self.inner.status() != Status::Running {
+            return Ok(Vec::new());
+        }
+        let inner = &mut self.inner;
+        let events = py.detach(|| inner.step());
+        events
+            .iter()
+            .map(|e| event_dict(py, e, &self.names))
+            .collect()
+    }
+
+    /// `"running"`, `"solved"` or `"exhausted"`.
+    #[getter]
+    fn status(&self) -> &'static str {
+        status_name(self.inner.status())
+    }
+
+    /// The plan once solved, else None.
+    #[getter]
+    fn plan(&self) -> Option<Plan> {
+        match self.inner.status() {
+            Status::Solved(p) => Some(Plan { inner: p.clone() }),
+            _ => None,
+        }
+    }
+
+    /// The search's counts, as in `SolveResult.counts`.
+    #[getter]
+    fn counts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        counts(py, &self.inner)
+    }
+}
+
+fn xy(v: &subgoal::geometry::Vec2) -> (f64, f64) {
+    (v.x, v.y)
+}
+
+/// One search event as a dict.
+fn event_dict<'py>(
+    py: Python<'py>,
+    e: &SearchEvent,
+    names: &[String],
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let name = |o: &usize| names.get(*o).cloned().unwrap_or_default();
+    d.set_item("text", e.describe(names))?;
+    let kind = match e {
+        SearchEvent::NodeSelected {
+            node,
+            score,
+            visits,
+        } => {
+            d.set_item("node", node)?;
+            d.set_item("score", score)?;
+            d.set_item("visits", visits)?;
+            "NodeSelected"
+        }
+        SearchEvent::SolveTried { node, result } => {
+            d.set_item("node", node)?;
+            d.set_item("solved", result.is_ok())?;
+            d.set_item("reason", result.as_ref().err().map(|r| r.to_string()))?;
+            "SolveTried"
+        }
+        SearchEvent::Unreachable { node, object } => {
+            d.set_item("node", node)?;
+            d.set_item("object", name(object))?;
+            "Unreachable"
+        }
+        SearchEvent::SubgoalsProposed { node, proposal } => {
+            d.set_item("node", node)?;
+            d.set_item("object", name(&proposal.object))?;
+            d.set_item("raw", proposal.raw.iter().map(xy).collect::<Vec<_>>())?;
+            d.set_item("kept", proposal.kept.iter().map(xy).collect::<Vec<_>>())?;
+            "SubgoalsProposed"
+        }
+        SearchEvent::SubproblemSolved {
+            from,
+            to,
+            object,
+            z,
+            ..
+        } => {
+            d.set_item("from", from)?;
+            d.set_item("to", to)?;
+            d.set_item("object", name(object))?;
+            d.set_item("z", xy(z))?;
+            "SubproblemSolved"
+        }
+        SearchEvent::SubproblemFailed { from, failure } => {
+            d.set_item("from", from)?;
+            d.set_item("object", name(&failure.object))?;
+            d.set_item("z", xy(&failure.z))?;
+            d.set_item("reason", failure.reason.to_string())?;
+            "SubproblemFailed"
+        }
+        SearchEvent::Rejected { from, object, z } => {
+            d.set_item("from", from)?;
+            d.set_item("object", name(object))?;
+            d.set_item("z", xy(z))?;
+            "Rejected"
+        }
+        SearchEvent::Solved { node, plan } => {
+            d.set_item("node", node)?;
+            d.set_item(
+                "plan",
+                Plan {
+                    inner: plan.clone(),
+                },
+            )?;
+            "Solved"
+        }
+        SearchEvent::InvalidPlan { node, reason } => {
+            d.set_item("node", node)?;
+            d.set_item("reason", reason)?;
+            "InvalidPlan"
+        }
+        SearchEvent::Exhausted => "Exhausted",
+    };
+    d.set_item("kind", kind)?;
+    Ok(d)
+}
