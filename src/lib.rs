@@ -29,6 +29,7 @@ pub mod geometry;
 pub mod keyframes;
 pub mod lgp;
 pub mod motion;
+pub mod optimize;
 pub mod palette;
 pub mod pcg;
 pub mod plan;

@@ -44,6 +44,9 @@ pub struct Args {
     /// A demonstration file with Hum subgoals for the scene (see docs/puzzle-format.md).
     #[arg(long)]
     demos: Option<PathBuf>,
+    /// Report the plan as the search found it, without the plan optimizer.
+    #[arg(long)]
+    no_optimize: bool,
     /// Print every event of the search as it happens.
     #[arg(short, long)]
     verbose: bool,
@@ -126,13 +129,24 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             super::recording::event(&mut recorder, &e, search.nodes())?;
         }
     }
-    let status = search.status().clone();
+    let mut status = search.status().clone();
+    let search_secs = t0.elapsed().as_secs_f64();
+    // The plan optimizer (docs/planner.md), with a budget of its own as long as the search's.
+    let mut optimized = None;
+    if let Status::Solved(plan) = &status
+        && !args.no_optimize
+    {
+        let budget = Instant::now() + Duration::from_secs_f64(args.timeout);
+        let o = subgoal::optimize::optimize_found(&search, plan, args.seed, Some(budget));
+        status = Status::Solved(o.plan.clone());
+        optimized = Some(o);
+    }
     super::recording::finish(&mut recorder, search.nodes(), &status)?;
     if interrupted.load(std::sync::atomic::Ordering::Relaxed) && status == Status::Running {
         eprintln!("interrupted");
         return Ok(super::interrupt::EXIT_INTERRUPTED);
     }
-    let secs = t0.elapsed().as_secs_f64();
+    let secs = search_secs;
     let c = search.counts();
     let counts = format!(
         "{} iterations, {} subproblems ({} solved), {} configurations, {:.3} s",
@@ -156,6 +170,22 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                 summary.length, summary.carries
             );
             println!("{counts}");
+            if let Some(o) = &optimized {
+                println!(
+                    "raw plan: path length {:.3} m, {} pick-places; optimized in {:.3} s ({} removed, {} merged, {} regrasped{})",
+                    o.raw.length,
+                    o.raw.carries,
+                    o.time.as_secs_f64(),
+                    o.accepted[0],
+                    o.accepted[1],
+                    o.accepted[2],
+                    if o.cut_short {
+                        ", cut short by the budget"
+                    } else {
+                        ""
+                    }
+                );
+            }
             if let Some(out) = &args.plan_out {
                 plan.save(out)?;
                 eprintln!("wrote {}", out.display());

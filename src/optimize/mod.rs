@@ -1,0 +1,242 @@
+//! The plan optimizer: fewer pick-places and a shorter path for a plan the search found, keeping
+//! it valid at every step.
+//!
+//! The search stops at its first plan, which may carry an object and put it back, inch an
+//! object along a corridor in many regrasps, or move obstacles that nothing needed moved. The
+//! optimizer reads the plan as its skeleton (which object ends where, [`skeleton`]) and edits
+//! the skeleton, realising every candidate as motions again and accepting it only if the
+//! independent validator accepts the whole plan and it is better ([`Quality::improves_on`]):
+//!
+//! 1. **remove** a carry (no-op carries first, those that leave their object where it was):
+//!    the later carries are re-planned from the configuration without it, each with its grasp
+//!    where that still works and with any grasp to the same place otherwise;
+//! 2. **merge** a run of consecutive carries of one object into one carry, longest run first
+//!    (a chain of regrasps becomes as few as plan);
+//! 3. **regrasp**: choose, for every carry, the grasp (and for the goal object's last carry,
+//!    the place in the goal region) that makes the approach, the carry and the next approach
+//!    shortest. Changing one carry's grasp changes only where the agent stands after it, so
+//!    the three paths are all it affects.
+//!
+//! The first two passes repeat until a round changes nothing, at most
+//! [`OptimizeConfig::rounds`] times, or until the deadline; the third runs once, in plan order. Paths are planned by the same motion planner as the search's
+//! ([`crate::motion`]). One seeded RNG drives the keyframe program: the same plan and seed give
+//! the same result. The result is never worse than the input: pick-places never increase, and
+//! the length never exceeds the input's.
+
+mod passes;
+pub mod skeleton;
+
+use std::time::{Duration, Instant};
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::plan::{Plan, validate};
+use crate::subproblem::{SubSolveConfig, SubStats, to_plan};
+use crate::task::Task;
+use skeleton::Realised;
+
+/// Settings of the optimizer.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OptimizeConfig {
+    /// How carries are re-planned: the keyframe attempts, grasps tried and motion planner.
+    pub sub: SubSolveConfig,
+    /// Keyframe initialisations per carry (and per kind of place) in the regrasp pass.
+    pub regrasp_attempts: usize,
+    /// Grasps per carry whose paths the regrasp pass plans at most, those with the shortest
+    /// straight-line bound first: motion queries are most of the optimizer's time.
+    pub regrasp_candidates: usize,
+    /// Rounds of the remove and merge passes at most (the regrasp pass runs once, after).
+    pub rounds: usize,
+}
+
+impl Default for OptimizeConfig {
+    fn default() -> Self {
+        Self {
+            sub: SubSolveConfig::default(),
+            regrasp_attempts: 8,
+            regrasp_candidates: 6,
+            rounds: 4,
+        }
+    }
+}
+
+/// How good a plan is: pick-places first, then the agent's path length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quality {
+    /// Pick-place actions.
+    pub carries: usize,
+    /// Total agent path, meters.
+    pub length: f64,
+}
+
+/// Lattice expansions per motion query of the optimizer. A query that fails only means a
+/// candidate is not taken, never that the plan gets worse, so the optimizer gives up on a query
+/// much sooner than the search does (whose failures prune whole branches).
+pub const OPTIMIZE_EXPANSIONS: usize = 20_000;
+
+/// Lengths closer than this (meters) count as equal.
+const LENGTH_EPS: f64 = 1e-6;
+
+impl Quality {
+    /// The quality of `plan`.
+    pub fn of(plan: &Plan) -> Quality {
+        Quality {
+            carries: plan.carries(),
+            length: plan.length(),
+        }
+    }
+
+    /// Whether `self` may replace `current` in an optimization that started at `raw`: no more
+    /// pick-places than `current`, no longer than `raw`, and fewer pick-places than `current`
+    /// or, as many, shorter.
+    pub fn improves_on(&self, current: &Quality, raw: &Quality) -> bool {
+        self.carries <= current.carries
+            && self.length <= raw.length + LENGTH_EPS
+            && (self.carries < current.carries || self.length < current.length - LENGTH_EPS)
+    }
+}
+
+/// What the optimizer did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Optimized {
+    /// The optimized plan; it has passed the validator.
+    pub plan: Plan,
+    /// The input's quality.
+    pub raw: Quality,
+    /// The result's quality.
+    pub optimized: Quality,
+    /// Changes accepted, by pass: remove, merge, regrasp.
+    pub accepted: [usize; 3],
+    /// Candidates realised and validated.
+    pub candidates: usize,
+    /// Whether the deadline cut the passes short.
+    pub cut_short: bool,
+    /// Wall-clock time spent.
+    pub time: Duration,
+    pub stats: SubStats,
+}
+
+/// The work of one optimization: the task, the best plan so far and the budget.
+struct Optimizer<'a> {
+    task: &'a Task,
+    cfg: &'a OptimizeConfig,
+    rng: ChaCha8Rng,
+    raw: Quality,
+    best: Realised,
+    quality: Quality,
+    plan: Plan,
+    deadline: Option<Instant>,
+    candidates: usize,
+    stats: SubStats,
+}
+
+impl Optimizer<'_> {
+    fn late(&self) -> bool {
+        self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// Validates a candidate and takes it if it is better; returns whether it was taken.
+    fn offer(&mut self, candidate: Realised) -> bool {
+        self.candidates += 1;
+        let plan = to_plan(self.task.puzzle(), &candidate.steps);
+        let Ok(summary) = validate(self.task.puzzle(), &plan) else {
+            return false;
+        };
+        let q = Quality {
+            carries: summary.carries,
+            length: summary.length,
+        };
+        if !q.improves_on(&self.quality, &self.raw) {
+            return false;
+        }
+        self.best = candidate;
+        self.quality = q;
+        self.plan = plan;
+        true
+    }
+}
+
+/// Optimizes `plan`, a valid plan of `task`'s puzzle from its start (see the module docs).
+/// Stops early at `deadline`, with the best plan so far. A plan the optimizer cannot read as
+/// pick-places (it names an unknown object, or fails the validator) is returned unchanged.
+pub fn optimize(
+    task: &Task,
+    plan: &Plan,
+    cfg: &OptimizeConfig,
+    seed: u64,
+    deadline: Option<Instant>,
+) -> Optimized {
+    let t0 = Instant::now();
+    let raw = Quality::of(plan);
+    let start = task.start();
+    let unchanged = |time| Optimized {
+        plan: plan.clone(),
+        raw,
+        optimized: raw,
+        accepted: [0; 3],
+        candidates: 0,
+        cut_short: false,
+        time,
+        stats: SubStats::default(),
+    };
+    if validate(task.puzzle(), plan).is_err() {
+        return unchanged(t0.elapsed());
+    }
+    let Some(best) = skeleton::from_plan(task, &start, plan) else {
+        return unchanged(t0.elapsed());
+    };
+    let mut opt = Optimizer {
+        task,
+        cfg,
+        rng: ChaCha8Rng::seed_from_u64(crate::seed::mix(seed ^ 0x6f70_7469_6d69_7a65)),
+        raw,
+        best,
+        quality: raw,
+        plan: plan.clone(),
+        deadline,
+        candidates: 0,
+        stats: SubStats::default(),
+    };
+    let mut accepted = [0usize; 3];
+    for _ in 0..cfg.rounds {
+        let removed = passes::remove(&mut opt);
+        let merged = passes::merge(&mut opt);
+        accepted[0] += removed;
+        accepted[1] += merged;
+        if removed + merged == 0 || opt.late() {
+            break;
+        }
+    }
+    // One sweep suffices: a carry's grasp is chosen after the one before it has settled where
+    // the agent stands.
+    accepted[2] = passes::regrasp(&mut opt);
+    Optimized {
+        cut_short: opt.late(),
+        plan: opt.plan,
+        raw,
+        optimized: opt.quality,
+        accepted,
+        candidates: opt.candidates,
+        time: t0.elapsed(),
+        stats: opt.stats,
+    }
+}
+
+/// Optimizes the plan a search found, with the search's own keyframe and motion settings and
+/// a seed derived from the search's: what `subgoal solve`, the bench, the editor and the
+/// Python package do after a search is solved.
+pub fn optimize_found(
+    search: &crate::search::ForwardSearch,
+    plan: &Plan,
+    seed: u64,
+    deadline: Option<Instant>,
+) -> Optimized {
+    let mut sub = search.config().sub;
+    sub.motion.lattice.max_expansions = sub.motion.lattice.max_expansions.min(OPTIMIZE_EXPANSIONS);
+    let cfg = OptimizeConfig {
+        sub,
+        ..OptimizeConfig::default()
+    };
+    optimize(search.task(), plan, &cfg, seed, deadline)
+}

@@ -1,0 +1,224 @@
+//! The optimizer's three passes over the best plan so far (see the module docs of
+//! [`crate::optimize`]); each returns how many changes it made.
+
+use super::Optimizer;
+use super::skeleton::{Realised, Step, realise, with_grasp};
+use crate::geometry::{Mover, Vec2};
+use crate::keyframes::{self, Place};
+use crate::motion::{self, length};
+use crate::plan::POSITION_EPS;
+
+/// Whether carry `k` of `r` leaves its object where it was.
+fn is_noop(r: &Realised, k: usize) -> bool {
+    let o = r.steps[k].grasp.object;
+    (r.states[k].objects[o] - r.states[k + 1].objects[o]).length() <= POSITION_EPS
+}
+
+/// Removes carries: no-op carries first, then any carry whose removal leaves a plan.
+pub(super) fn remove(opt: &mut Optimizer<'_>) -> usize {
+    sweep_remove(opt, true) + sweep_remove(opt, false)
+}
+
+fn sweep_remove(opt: &mut Optimizer<'_>, noops_only: bool) -> usize {
+    let mut accepted = 0;
+    let mut k = 0;
+    while k < opt.best.steps.len() && !opt.late() {
+        if noops_only && !is_noop(&opt.best, k) {
+            k += 1;
+            continue;
+        }
+        let rest = opt.best.skeleton().split_off(k + 1);
+        let prefix = opt.best.prefix(k);
+        let candidate = realise(
+            opt.task,
+            prefix,
+            &rest,
+            &opt.cfg.sub,
+            &mut opt.rng,
+            &mut opt.stats,
+        );
+        if candidate.is_some_and(|c| opt.offer(c)) {
+            // The carry that followed is now carry k: try it too.
+            accepted += 1;
+            continue;
+        }
+        k += 1;
+    }
+    accepted
+}
+
+/// Merges runs of consecutive carries of one object, the longest merge first.
+pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
+    let mut accepted = 0;
+    let mut i = 0;
+    while i < opt.best.steps.len() && !opt.late() {
+        let o = opt.best.steps[i].grasp.object;
+        let mut last = i;
+        while last + 1 < opt.best.steps.len() && opt.best.steps[last + 1].grasp.object == o {
+            last += 1;
+        }
+        for j in (i + 1..=last).rev() {
+            if opt.late() {
+                break;
+            }
+            let skeleton = opt.best.skeleton();
+            let mut steps = vec![Step {
+                object: o,
+                place: skeleton[j].place,
+                // The run's first grasp is tried first: it often carries through.
+                grasp: skeleton[i].grasp,
+            }];
+            steps.extend_from_slice(&skeleton[j + 1..]);
+            let prefix = opt.best.prefix(i);
+            let candidate = realise(
+                opt.task,
+                prefix,
+                &steps,
+                &opt.cfg.sub,
+                &mut opt.rng,
+                &mut opt.stats,
+            );
+            if candidate.is_some_and(|c| opt.offer(c)) {
+                accepted += 1;
+                break;
+            }
+        }
+        i += 1;
+    }
+    accepted
+}
+
+/// Keyframes of moving `object` from `state` to `place`, distinct by grasp and place.
+fn distinct_keyframes(
+    opt: &mut Optimizer<'_>,
+    k: usize,
+    place: Place,
+    into: &mut Vec<keyframes::Keyframes>,
+) {
+    let state = &opt.best.states[k];
+    let object = opt.best.steps[k].grasp.object;
+    let (found, ks) = keyframes::keyframes(
+        opt.task.world(),
+        state,
+        object,
+        place,
+        opt.cfg.regrasp_attempts,
+        &mut opt.rng,
+    );
+    opt.stats.keyframes.attempts += ks.attempts;
+    opt.stats.keyframes.feasible += ks.feasible;
+    for f in found {
+        if into.iter().all(|d| {
+            (d.grasp.offset - f.grasp.offset).length() > 0.01
+                || (d.object_at - f.object_at).length() > 0.01
+        }) {
+            into.push(f);
+        }
+    }
+}
+
+/// The approach of carry `k + 1` re-planned from `agent`, if there is a carry `k + 1`:
+/// `Some(None)` when there is none, `None` when it has no path.
+fn next_approach(opt: &mut Optimizer<'_>, k: usize, agent: Vec2) -> Option<Option<Vec<Vec2>>> {
+    let Some(next) = opt.best.steps.get(k + 1) else {
+        return Some(None);
+    };
+    let pick = next.carry.first().copied()?;
+    let objects = &opt.best.states[k + 1].objects;
+    opt.stats.motion_queries += 1;
+    motion::plan(
+        opt.task.world(),
+        objects,
+        Mover::Free,
+        agent,
+        pick,
+        &opt.cfg.sub.motion,
+        &mut opt.rng,
+    )
+    .ok()
+    .map(Some)
+}
+
+/// For every carry, the grasp (and for the goal object's last carry, the place in the goal
+/// region) that makes its approach, itself and the next approach shortest.
+pub(super) fn regrasp(opt: &mut Optimizer<'_>) -> usize {
+    let mut accepted = 0;
+    for k in 0..opt.best.steps.len() {
+        if opt.late() {
+            break;
+        }
+        let n = opt.best.steps.len();
+        let object = opt.best.steps[k].grasp.object;
+        let place = opt.best.states[k + 1].objects[object];
+        let local = |r: &Realised| {
+            length(&r.steps[k].approach)
+                + length(&r.steps[k].carry)
+                + r.steps.get(k + 1).map_or(0.0, |s| length(&s.approach))
+        };
+        let current = local(&opt.best);
+        let mut found = Vec::new();
+        distinct_keyframes(opt, k, Place::At(place), &mut found);
+        if k + 1 == n && object == opt.task.goal_object() {
+            distinct_keyframes(opt, k, Place::InRegion(*opt.task.goal()), &mut found);
+        }
+        // Straight lines bound each candidate's paths from below: candidates are tried in the
+        // order of that bound, and none whose bound cannot beat the best so far is planned.
+        let next_pick = opt
+            .best
+            .steps
+            .get(k + 1)
+            .and_then(|s| s.carry.first().copied());
+        let agent = opt.best.states[k].agent;
+        let bound = |f: &keyframes::Keyframes| {
+            (f.pick - agent).length()
+                + (f.place - f.pick).length()
+                + next_pick.map_or(0.0, |p| (p - f.place).length())
+        };
+        found.sort_by(|a, b| bound(a).total_cmp(&bound(b)));
+        let mut best: Option<(f64, Realised)> = None;
+        for f in found.into_iter().take(opt.cfg.regrasp_candidates) {
+            let beat = best
+                .as_ref()
+                .map_or(current - super::LENGTH_EPS, |(c, _)| *c);
+            if bound(&f) >= beat {
+                break;
+            }
+            let state = opt.best.states[k].clone();
+            let step = Step {
+                object,
+                place: f.object_at,
+                grasp: Some(f.grasp.offset),
+            };
+            let Some((pp, after)) = with_grasp(
+                opt.task,
+                &state,
+                step,
+                f.grasp.offset,
+                &opt.cfg.sub,
+                &mut opt.rng,
+                &mut opt.stats,
+            ) else {
+                continue;
+            };
+            let Some(approach) = next_approach(opt, k, after.agent) else {
+                continue;
+            };
+            let mut candidate = opt.best.clone();
+            candidate.steps[k] = pp;
+            candidate.states[k + 1] = after;
+            if let Some(a) = approach {
+                candidate.steps[k + 1].approach = a;
+            }
+            let cost = local(&candidate);
+            if cost < current - super::LENGTH_EPS && best.as_ref().is_none_or(|(c, _)| cost < *c) {
+                best = Some((cost, candidate));
+            }
+        }
+        if let Some((_, candidate)) = best
+            && opt.offer(candidate)
+        {
+            accepted += 1;
+        }
+    }
+    accepted
+}

@@ -1,0 +1,193 @@
+//! A plan as its skeleton: the sequence of places (which object ends where), and the
+//! realisation of a skeleton as motions again.
+//!
+//! A skeleton fixes what every carry achieves, not how: the configurations between carries
+//! follow from it (object `o` at `place`, the agent where the carry ended), and so a skeleton
+//! step can be realised with the grasp it had, or with any other grasp that reaches the same
+//! place, without changing what later steps see, except where the agent stands.
+
+use rand::Rng;
+
+use crate::geometry::{Grasp, Mover, Vec2};
+use crate::keyframes::Place;
+use crate::motion::{self, CSpace};
+use crate::plan::{Plan, Segment};
+use crate::state::State;
+use crate::subproblem::{PickPlace, SubSolveConfig, SubStats, Subgoal, sub_solve};
+use crate::task::Task;
+
+/// One carry of a skeleton: put object `object` with its center at `place` (meters).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    pub object: usize,
+    pub place: Vec2,
+    /// The grasp offset to try first (the object rides at `agent + offset`); `None` leaves the
+    /// choice to the keyframe program.
+    pub grasp: Option<Vec2>,
+}
+
+/// A realised skeleton: its pick-places and the configuration before each of them.
+///
+/// Invariant: `states.len() == steps.len() + 1`; `states[0]` is the start and `states[k + 1]`
+/// is where `steps[k]` ends.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Realised {
+    pub steps: Vec<PickPlace>,
+    pub states: Vec<State>,
+}
+
+impl Realised {
+    /// The skeleton of this realisation, every step with the grasp it has.
+    pub fn skeleton(&self) -> Vec<Step> {
+        self.steps
+            .iter()
+            .zip(&self.states[1..])
+            .map(|(s, after)| Step {
+                object: s.grasp.object,
+                place: after.objects[s.grasp.object],
+                grasp: Some(s.grasp.offset),
+            })
+            .collect()
+    }
+
+    /// The first `k` steps (and the `k + 1` configurations they pass through).
+    pub fn prefix(&self, k: usize) -> Realised {
+        Realised {
+            steps: self.steps[..k].to_vec(),
+            states: self.states[..=k].to_vec(),
+        }
+    }
+}
+
+/// Reads a plan back as pick-places from `start`: the moves before each carry become its
+/// approach (joined), moves after the last carry are dropped. `None` when the plan names an
+/// unknown object (a plan that passed the validator never does).
+pub fn from_plan(task: &Task, start: &State, plan: &Plan) -> Option<Realised> {
+    let puzzle = task.puzzle();
+    let mut out = Realised {
+        steps: Vec::new(),
+        states: vec![start.clone()],
+    };
+    let mut approach: Vec<Vec2> = vec![start.agent];
+    for seg in &plan.segments {
+        match seg {
+            Segment::Move { path } => join(&mut approach, path),
+            Segment::Carry {
+                object,
+                grasp,
+                path,
+            } => {
+                let o = puzzle.object_index(object)?;
+                let carry: Vec<Vec2> = path.iter().map(|&p| Vec2::from(p)).collect();
+                let end = *carry.last()?;
+                let offset = Vec2::from(*grasp);
+                let before = out.states.last()?;
+                let after = before.with_moved(o, end + offset, end);
+                out.steps.push(PickPlace {
+                    grasp: Grasp { object: o, offset },
+                    approach: std::mem::take(&mut approach),
+                    carry,
+                });
+                out.states.push(after);
+                approach = vec![end];
+            }
+        }
+    }
+    Some(out)
+}
+
+/// Appends `path` to `to`, dropping its first point where it repeats `to`'s last.
+fn join(to: &mut Vec<Vec2>, path: &[[f64; 2]]) {
+    for (i, &p) in path.iter().enumerate() {
+        let p = Vec2::from(p);
+        if i == 0 && to.last().is_some_and(|&q| (q - p).length() < 1e-12) {
+            continue;
+        }
+        to.push(p);
+    }
+}
+
+/// Realises `steps` after `from` (whose last configuration they start from), appending to it;
+/// `None` when some step cannot be realised.
+pub fn realise(
+    task: &Task,
+    mut from: Realised,
+    steps: &[Step],
+    cfg: &SubSolveConfig,
+    rng: &mut impl Rng,
+    stats: &mut SubStats,
+) -> Option<Realised> {
+    for &step in steps {
+        let state = from.states.last()?;
+        let (pp, next) = realise_step(task, state, step, cfg, rng, stats)?;
+        from.steps.push(pp);
+        from.states.push(next);
+    }
+    Some(from)
+}
+
+/// One step from `state`: with its grasp where it has one and that grasp's paths exist, else
+/// with any grasp the keyframe program finds for the same place.
+pub fn realise_step(
+    task: &Task,
+    state: &State,
+    step: Step,
+    cfg: &SubSolveConfig,
+    rng: &mut impl Rng,
+    stats: &mut SubStats,
+) -> Option<(PickPlace, State)> {
+    if let Some(offset) = step.grasp
+        && let Some(done) = with_grasp(task, state, step, offset, cfg, rng, stats)
+    {
+        return Some(done);
+    }
+    let g = Subgoal {
+        object: step.object,
+        place: Place::At(step.place),
+    };
+    sub_solve(task, state, g, cfg, rng, stats).ok()
+}
+
+/// The step with the given grasp offset: the approach to `object - offset` and the carry to
+/// `place - offset`, both planned; `None` if either has no path.
+pub fn with_grasp(
+    task: &Task,
+    state: &State,
+    step: Step,
+    offset: Vec2,
+    cfg: &SubSolveConfig,
+    rng: &mut impl Rng,
+    stats: &mut SubStats,
+) -> Option<(PickPlace, State)> {
+    let world = task.world();
+    let grasp = Grasp {
+        object: step.object,
+        offset,
+    };
+    let pick = state.objects[step.object] - offset;
+    let place = step.place - offset;
+    stats.motion_queries += 1;
+    let approach = motion::plan(
+        world,
+        &state.objects,
+        Mover::Free,
+        state.agent,
+        pick,
+        &cfg.motion,
+        rng,
+    )
+    .ok()?;
+    stats.motion_queries += 1;
+    let mover = Mover::Carry(grasp);
+    let cs = CSpace::new(world, &state.objects, mover);
+    let carry = motion::plan_in(&cs, mover, pick, place, &cfg.motion, rng).ok()?;
+    let next = state.with_moved(step.object, step.place, place);
+    Some((
+        PickPlace {
+            grasp,
+            approach,
+            carry,
+        },
+        next,
+    ))
+}
