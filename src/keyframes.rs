@@ -339,3 +339,28 @@ pub fn keyframes(
     }
     (out, stats)
 }
+
+/// One run of the keyframe program from a given initialisation: the agent's grasp position
+/// `p0` and the object's place `z0` (ignored for [`Place::At`]). The feasible keyframes it
+/// converges to, if any: for re-planning a known grasp towards a new place.
+pub fn keyframes_from(
+    world: &World,
+    state: &State,
+    object: usize,
+    place: Place,
+    p0: Vec2,
+    z0: Vec2,
+) -> Option<Keyframes> {
+    let prob = Problem {
+        world,
+        state,
+        object,
+        place,
+    };
+    let z0 = match place {
+        Place::At(z) => z,
+        _ => z0,
+    };
+    let (p, z) = prob.solve(p0, z0);
+    prob.feasible(p, z)
+}

@@ -11,7 +11,10 @@
 //!    the later carries are re-planned from the configuration without it, each with its grasp
 //!    where that still works and with any grasp to the same place otherwise;
 //! 2. **merge** a run of consecutive carries of one object into one carry, longest run first
-//!    (a chain of regrasps becomes as few as plan);
+//!    (a chain of regrasps becomes as few as plan), or a carry with a later carry of the same
+//!    object (the first carry takes the object where the later one put it); and **split**
+//!    three consecutive carries of one object into two: the first takes the object to a place
+//!    it passes on the other two, one carry with any grasp takes it on from there;
 //! 3. **regrasp**: choose, for every carry, the grasp (and for the goal object's last carry,
 //!    the place in the goal region) that makes the approach, the carry and the next approach
 //!    shortest. Changing one carry's grasp changes only where the agent stands after it, so
@@ -106,7 +109,7 @@ pub struct Optimized {
     pub raw: Quality,
     /// The result's quality.
     pub optimized: Quality,
-    /// Changes accepted, by pass: remove, merge, regrasp.
+    /// Changes accepted, by pass: remove, merge (and split), regrasp.
     pub accepted: [usize; 3],
     /// Candidates realised and validated.
     pub candidates: usize,
@@ -201,7 +204,7 @@ pub fn optimize(
     let mut accepted = [0usize; 3];
     for _ in 0..cfg.rounds {
         let removed = passes::remove(&mut opt);
-        let merged = passes::merge(&mut opt);
+        let merged = passes::merge(&mut opt) + passes::split(&mut opt);
         accepted[0] += removed;
         accepted[1] += merged;
         if removed + merged == 0 || opt.late() {

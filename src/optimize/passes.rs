@@ -47,7 +47,9 @@ fn sweep_remove(opt: &mut Optimizer<'_>, noops_only: bool) -> usize {
     accepted
 }
 
-/// Merges runs of consecutive carries of one object, the longest merge first.
+/// Merges runs of consecutive carries of one object, the longest merge first; then merges a
+/// carry with a later one of the same object (the farthest first), where the carries between
+/// still plan.
 pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
     let mut accepted = 0;
     let mut i = 0;
@@ -57,35 +59,128 @@ pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
         while last + 1 < opt.best.steps.len() && opt.best.steps[last + 1].grasp.object == o {
             last += 1;
         }
-        for j in (i + 1..=last).rev() {
-            if opt.late() {
-                break;
-            }
+        // Then a later carry of the same object, with others between: carry i puts the
+        // object where carry j would, and carry j goes.
+        let later: Vec<usize> = (last + 1..opt.best.steps.len())
+            .filter(|&j| opt.best.steps[j].grasp.object == o)
+            .collect();
+        let runs = (i + 1..=last).rev().chain(later.into_iter().rev());
+        'runs: for j in runs {
             let skeleton = opt.best.skeleton();
-            let mut steps = vec![Step {
-                object: o,
-                place: skeleton[j].place,
-                // The run's first grasp is tried first: it often carries through.
-                grasp: skeleton[i].grasp,
-            }];
-            steps.extend_from_slice(&skeleton[j + 1..]);
-            let prefix = opt.best.prefix(i);
-            let candidate = realise(
-                opt.task,
-                prefix,
-                &steps,
-                &opt.cfg.sub,
-                &mut opt.rng,
-                &mut opt.stats,
-            );
-            if candidate.is_some_and(|c| opt.offer(c)) {
-                accepted += 1;
-                break;
+            // The goal object's last carry may also end anywhere in the goal region.
+            let mut places = vec![skeleton[j].place];
+            if j + 1 == skeleton.len() && o == opt.task.goal_object() {
+                places.push(Place::InRegion(*opt.task.goal()));
+            }
+            for place in places {
+                if opt.late() {
+                    break 'runs;
+                }
+                let mut steps = vec![Step {
+                    object: o,
+                    place,
+                    // The first carry's grasp is tried first: it often carries through.
+                    grasp: skeleton[i].grasp,
+                }];
+                steps.extend_from_slice(&skeleton[i + 1..j]);
+                steps.extend_from_slice(&skeleton[j + 1..]);
+                let prefix = opt.best.prefix(i);
+                let candidate = realise(
+                    opt.task,
+                    prefix,
+                    &steps,
+                    &opt.cfg.sub,
+                    &mut opt.rng,
+                    &mut opt.stats,
+                );
+                if candidate.is_some_and(|c| opt.offer(c)) {
+                    accepted += 1;
+                    break 'runs;
+                }
             }
         }
         i += 1;
     }
     accepted
+}
+
+/// Places tried in the middle of a run of carries that is to become two: where the object passes
+/// on the run's later carries (their corners and quarter points), at most this many.
+const SPLIT_PLACES: usize = 12;
+
+/// Turns three consecutive carries of one object into two: the first carry, with its grasp,
+/// takes the object to a place it passes on the other two, and one carry (any grasp) takes it
+/// from there to where the third ended (for the goal object's last carry, anywhere in the goal
+/// region).
+pub(super) fn split(opt: &mut Optimizer<'_>) -> usize {
+    let mut accepted = 0;
+    let mut i = 0;
+    while i + 2 < opt.best.steps.len() && !opt.late() {
+        let o = opt.best.steps[i].grasp.object;
+        let same = (i + 1..=i + 2).all(|k| opt.best.steps[k].grasp.object == o);
+        if same && split_run(opt, i, i + 2) {
+            accepted += 1;
+            continue;
+        }
+        i += 1;
+    }
+    accepted
+}
+
+/// [`split`] for the run of carries `i..=last`; whether a split was taken.
+fn split_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
+    let o = opt.best.steps[i].grasp.object;
+    let mut places: Vec<Vec2> = Vec::new();
+    for s in &opt.best.steps[i + 1..=last] {
+        for w in s.carry.windows(2) {
+            for t in [0.0, 0.25, 0.5, 0.75] {
+                places.push(w[0] + (w[1] - w[0]) * t + s.grasp.offset);
+            }
+        }
+    }
+    if places.len() > SPLIT_PLACES {
+        let n = places.len();
+        places = (0..SPLIT_PLACES)
+            .map(|k| places[k * n / SPLIT_PLACES])
+            .collect();
+    }
+    let skeleton = opt.best.skeleton();
+    let end = if last + 1 == skeleton.len() && o == opt.task.goal_object() {
+        Place::InRegion(*opt.task.goal())
+    } else {
+        skeleton[last].place
+    };
+    for z in places {
+        if opt.late() {
+            return false;
+        }
+        let mut steps = vec![
+            Step {
+                object: o,
+                place: Place::At(z),
+                grasp: skeleton[i].grasp,
+            },
+            Step {
+                object: o,
+                place: end,
+                grasp: None,
+            },
+        ];
+        steps.extend_from_slice(&skeleton[last + 1..]);
+        let prefix = opt.best.prefix(i);
+        let candidate = realise(
+            opt.task,
+            prefix,
+            &steps,
+            &opt.cfg.sub,
+            &mut opt.rng,
+            &mut opt.stats,
+        );
+        if candidate.is_some_and(|c| opt.offer(c)) {
+            return true;
+        }
+    }
+    false
 }
 
 /// Keyframes of moving `object` from `state` to `place`, distinct by grasp and place.
@@ -184,15 +279,11 @@ pub(super) fn regrasp(opt: &mut Optimizer<'_>) -> usize {
                 break;
             }
             let state = opt.best.states[k].clone();
-            let step = Step {
-                object,
-                place: f.object_at,
-                grasp: Some(f.grasp.offset),
-            };
             let Some((pp, after)) = with_grasp(
                 opt.task,
                 &state,
-                step,
+                object,
+                f.object_at,
                 f.grasp.offset,
                 &opt.cfg.sub,
                 &mut opt.rng,

@@ -9,18 +9,19 @@
 use rand::Rng;
 
 use crate::geometry::{Grasp, Mover, Vec2};
-use crate::keyframes::Place;
+use crate::keyframes::{self, Place};
 use crate::motion::{self, CSpace};
 use crate::plan::{Plan, Segment};
 use crate::state::State;
 use crate::subproblem::{PickPlace, SubSolveConfig, SubStats, Subgoal, sub_solve};
 use crate::task::Task;
 
-/// One carry of a skeleton: put object `object` with its center at `place` (meters).
+/// One carry of a skeleton: put object `object` at `place` (a point, meters, or for the goal
+/// object's last carry, anywhere in the goal region).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Step {
     pub object: usize,
-    pub place: Vec2,
+    pub place: Place,
     /// The grasp offset to try first (the object rides at `agent + offset`); `None` leaves the
     /// choice to the keyframe program.
     pub grasp: Option<Vec2>,
@@ -44,7 +45,7 @@ impl Realised {
             .zip(&self.states[1..])
             .map(|(s, after)| Step {
                 object: s.grasp.object,
-                place: after.objects[s.grasp.object],
+                place: Place::At(after.objects[s.grasp.object]),
                 grasp: Some(s.grasp.offset),
             })
             .collect()
@@ -136,36 +137,52 @@ pub fn realise_step(
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Option<(PickPlace, State)> {
-    if let Some(offset) = step.grasp
-        && let Some(done) = with_grasp(task, state, step, offset, cfg, rng, stats)
-    {
-        return Some(done);
+    if let Some(offset) = step.grasp {
+        // A region: the place nearest the region's center that keeps the grasp.
+        let z = match step.place {
+            Place::At(z) => Some(z),
+            Place::InRegion(g) => keyframes::keyframes_from(
+                task.world(),
+                state,
+                step.object,
+                step.place,
+                state.objects[step.object] - offset,
+                Vec2::from(g.center),
+            )
+            .map(|k| k.object_at),
+            Place::Anywhere(_) => None,
+        };
+        if let Some(z) = z
+            && let Some(done) = with_grasp(task, state, step.object, z, offset, cfg, rng, stats)
+        {
+            return Some(done);
+        }
     }
     let g = Subgoal {
         object: step.object,
-        place: Place::At(step.place),
+        place: step.place,
     };
     sub_solve(task, state, g, cfg, rng, stats).ok()
 }
 
-/// The step with the given grasp offset: the approach to `object - offset` and the carry to
-/// `place - offset`, both planned; `None` if either has no path.
+/// Object `object` carried to `place` with the given grasp offset: the approach to
+/// `object - offset` and the carry to `place - offset`, both planned; `None` if either has no
+/// path.
+#[allow(clippy::too_many_arguments)]
 pub fn with_grasp(
     task: &Task,
     state: &State,
-    step: Step,
+    object: usize,
+    place: Vec2,
     offset: Vec2,
     cfg: &SubSolveConfig,
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Option<(PickPlace, State)> {
     let world = task.world();
-    let grasp = Grasp {
-        object: step.object,
-        offset,
-    };
-    let pick = state.objects[step.object] - offset;
-    let place = step.place - offset;
+    let grasp = Grasp { object, offset };
+    let pick = state.objects[object] - offset;
+    let at = place - offset;
     stats.motion_queries += 1;
     let approach = motion::plan(
         world,
@@ -180,8 +197,8 @@ pub fn with_grasp(
     stats.motion_queries += 1;
     let mover = Mover::Carry(grasp);
     let cs = CSpace::new(world, &state.objects, mover);
-    let carry = motion::plan_in(&cs, mover, pick, place, &cfg.motion, rng).ok()?;
-    let next = state.with_moved(step.object, step.place, place);
+    let carry = motion::plan_in(&cs, mover, pick, at, &cfg.motion, rng).ok()?;
+    let next = state.with_moved(object, place, at);
     Some((
         PickPlace {
             grasp,
