@@ -34,6 +34,7 @@ fn spec(out: &Path, shard: Option<(u64, u64)>) -> BenchSpec {
         methods: parse_methods("rnd-fpr,mbts").unwrap(),
         runs: 2,
         timeout: 30.0,
+        optimize: true,
         threads: 2,
         seed: 11,
         shard,
@@ -47,6 +48,7 @@ fn normalised(mut rs: Vec<RunRecord>) -> Vec<RunRecord> {
     for r in &mut rs {
         r.time = 0.0;
         r.subgoal_time = 0.0;
+        r.optimize_time = 0.0;
         r.host.clear();
         r.cpu.clear();
     }
@@ -147,8 +149,11 @@ fn reports_are_written_with_plots() {
         iterations: 3,
         subproblems: 10,
         configurations: 8,
-        path_length: Some(12.0),
-        pick_places: Some(3),
+        length: Some(12.0),
+        carries: Some(3),
+        length_raw: Some(14.0),
+        carries_raw: Some(5),
+        optimize_time: 0.01,
         obstacles: 0,
         occluded: false,
         version: "t".into(),
@@ -262,6 +267,32 @@ fn a_broken_runs_file_names_the_line() {
     std::fs::write(&p, "{\"schema\":1}\nnot json\n").unwrap();
     let e = read_runs(&p).unwrap_err().to_string();
     assert!(e.contains("runs.jsonl:1"), "{e}");
+}
+
+#[test]
+fn a_schema_1_record_reads_with_its_plan_as_the_raw_plan() {
+    let out = tmp("schema1");
+    let p = out.join(bench::RUNS_FILE);
+    let v1 = r#"{"schema":1,"scene":"p6-wall","file":"p6-wall.g","file_hash":"h","method":"rnd-fpr","run":0,"seed":1,"solved":true,"outcome":"solved","time":0.4,"subgoal_time":0.0,"timeout":60.0,"iterations":6,"subproblems":265,"configurations":166,"path_length":17.9,"pick_places":7,"obstacles":0,"occluded":false,"version":"0.1.0","host":"h","cpu":"c"}"#;
+    std::fs::write(&p, format!("{v1}\n")).unwrap();
+    let rs = read_runs(&p).unwrap();
+    assert_eq!(rs.len(), 1);
+    assert_eq!((rs[0].carries, rs[0].carries_raw), (Some(7), Some(7)));
+    assert_eq!((rs[0].length, rs[0].length_raw), (Some(17.9), Some(17.9)));
+    assert_eq!(rs[0].optimize_time, 0.0);
+    // Written back, it is a record of the current schema's fields.
+    let line = serde_json::to_string(&rs[0]).unwrap();
+    assert!(
+        line.contains("\"carries_raw\":7") && !line.contains("pick_places"),
+        "{line}"
+    );
+    std::fs::write(
+        &p,
+        format!("{}\n", v1.replace("\"schema\":1", "\"schema\":3")),
+    )
+    .unwrap();
+    let e = read_runs(&p).unwrap_err().to_string();
+    assert!(e.contains("schema 3"), "{e}");
 }
 
 fn subgoal(args: &[&str]) -> std::process::Output {

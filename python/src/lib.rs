@@ -41,5 +41,6 @@ fn _subgoal(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan::validate, m)?)?;
     m.add_function(wrap_pyfunction!(search::solve, m)?)?;
     m.add_function(wrap_pyfunction!(search::record, m)?)?;
+    m.add_function(wrap_pyfunction!(search::optimize, m)?)?;
     Ok(())
 }

@@ -88,9 +88,15 @@ pub struct SolveResult {
     /// `"solved"`, `"exhausted"` (no configuration left) or `"timeout"`.
     #[pyo3(get)]
     status: &'static str,
-    /// The plan, or None.
+    /// The plan (optimized unless `optimize=False`), or None.
     #[pyo3(get)]
     plan: Option<Plan>,
+    /// The plan as the search found it, before the optimizer, or None.
+    #[pyo3(get)]
+    raw_plan: Option<Plan>,
+    /// Seconds the plan optimizer took (0 when it did not run).
+    #[pyo3(get)]
+    optimize_time: f64,
     /// The search's counts: iterations, subproblems, solved_subproblems, solves,
     /// configurations, motion_queries, subgoal_time (seconds).
     #[pyo3(get)]
@@ -123,7 +129,7 @@ impl SolveResult {
 /// `timeout` is in seconds; `demos` is a demonstration file of Hum subgoals; `rerun` a path to
 /// record the search and its plan to, as `subgoal solve --rerun` does.
 #[pyfunction]
-#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "lattice", demos = None, rerun = None))]
+#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "lattice", demos = None, rerun = None, optimize = true))]
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     py: Python<'_>,
@@ -137,6 +143,7 @@ pub fn solve(
     planner: &str,
     demos: Option<PathBuf>,
     rerun: Option<PathBuf>,
+    optimize: bool,
 ) -> PyResult<SolveResult> {
     if !(timeout.is_finite() && timeout > 0.0) {
         return Err(PyValueError::new_err(format!(
@@ -178,7 +185,21 @@ pub fn solve(
             break;
         }
     }
-    let status = search.status().clone();
+    let search_time = t0.elapsed().as_secs_f64();
+    let mut status = search.status().clone();
+    let mut raw_plan = None;
+    let mut optimize_time = 0.0;
+    if let Status::Solved(raw) = &status
+        && optimize
+        && interrupted.is_none()
+    {
+        // As `subgoal solve` does: a budget of its own as long as the search's.
+        let budget = Instant::now() + Duration::from_secs_f64(timeout);
+        let o = py.detach(|| subgoal::optimize::optimize_found(&search, raw, seed, Some(budget)));
+        optimize_time = o.time.as_secs_f64();
+        raw_plan = Some(Plan { inner: raw.clone() });
+        status = Status::Solved(o.plan);
+    }
     if let Some(r) = rec.as_mut() {
         r.finish(search.nodes(), &status)
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
@@ -203,11 +224,40 @@ pub fn solve(
             Status::Running => "timeout",
             ref s => status_name(s),
         },
+        raw_plan: raw_plan.or_else(|| plan.clone()),
         plan,
+        optimize_time,
         counts: counts(py, &search)?.unbind(),
-        time: t0.elapsed().as_secs_f64(),
+        time: search_time,
         seed,
     })
+}
+
+/// Optimizes a valid `plan` of `puzzle` as `solve` does after a search (fewer pick-places, a
+/// shorter path; docs/planner.md), with the default motion settings, and returns the new plan
+/// (validated). The same plan and seed give the same result. `PlanError` if `plan` is invalid.
+#[pyfunction]
+#[pyo3(signature = (puzzle, plan, seed = 0, timeout = 60.0))]
+pub fn optimize(
+    py: Python<'_>,
+    puzzle: &Puzzle,
+    plan: &Plan,
+    seed: u64,
+    timeout: f64,
+) -> PyResult<Plan> {
+    if !(timeout.is_finite() && timeout > 0.0) {
+        return Err(PyValueError::new_err(format!(
+            "timeout must be a positive number of seconds, got {timeout}"
+        )));
+    }
+    subgoal::plan::validate(&puzzle.inner, &plan.inner)
+        .map_err(|e| PlanError::new_err(e.to_string()))?;
+    let task = subgoal::task::Task::new(puzzle.inner.clone());
+    let cfg = subgoal::optimize::OptimizeConfig::default();
+    let deadline = Instant::now() + Duration::from_secs_f64(timeout);
+    let o =
+        py.detach(|| subgoal::optimize::optimize(&task, &plan.inner, &cfg, seed, Some(deadline)));
+    Ok(Plan { inner: o.plan })
 }
 
 /// Writes `plan` (a `Plan` or a solved `SolveResult`) for `puzzle` as an animation in a Rerun

@@ -11,6 +11,8 @@ subproblems (Rnd, Btl or Hum subgoals with Filter / Prio / Reject) or by the MBT
     if r.solved:
         print(r.plan.carries, "pick-places,", r.plan.length, "m")
 
+``solve`` runs the plan optimizer on the plan it finds (fewer pick-places, a shorter path;
+``optimize=False`` returns the search's plan as it is, also kept as ``raw_plan``).
 Units are meters and radians. Every plan returned has passed the independent validator.
 """
 
@@ -23,6 +25,7 @@ from ._subgoal import (
     Segment,
     SolveResult,
     load,
+    optimize,
     record,
     solve,
     validate,
@@ -37,6 +40,7 @@ __all__ = [
     "Segment",
     "SolveResult",
     "load",
+    "optimize",
     "record",
     "solve",
     "validate",

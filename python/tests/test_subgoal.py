@@ -131,8 +131,29 @@ def test_stepping_the_search_gives_its_events_and_the_plan_solve_gives():
     assert s.status == "solved", s.counts
     assert kinds[0] == "NodeSelected" and kinds[-1] == "Solved"
     assert "SubproblemSolved" in kinds
-    assert s.plan.to_json() == subgoal.solve(p, seed=1).plan.to_json()
+    # The stepper's plan is the search's own: solve's before its optimizer.
+    r = subgoal.solve(p, seed=1)
+    assert s.plan.to_json() == r.raw_plan.to_json()
+    assert s.plan.to_json() == subgoal.solve(p, seed=1, optimize=False).plan.to_json()
     assert s.step() == []
+
+
+def test_solve_optimizes_its_plan_like_the_cli_and_optimize_never_makes_it_worse(tmp_path):
+    p = subgoal.load(ROOT / "puzzles" / "z-corridor.toml")
+    f = ROOT / "puzzles" / "z-corridor.toml"
+    r = subgoal.solve(p, seed=1)
+    raw = subgoal.solve(p, seed=1, optimize=False)
+    assert r.solved and raw.solved and r.optimize_time > 0 and raw.optimize_time == 0
+    assert r.raw_plan.to_json() == raw.plan.to_json()
+    assert r.plan.to_json() == cli_plan(f, 1, tmp_path)
+    assert raw.plan.to_json() == cli_plan(f, 1, tmp_path, "--no-optimize")
+    # Each of the three corridors needs a carry of its own.
+    assert 3 <= r.plan.carries <= raw.plan.carries
+    assert r.plan.length <= raw.plan.length + 1e-9
+    again = subgoal.optimize(p, raw.plan, seed=1)
+    assert subgoal.validate(p, again)["carries"] == again.carries <= raw.plan.carries
+    assert again.length <= raw.plan.length + 1e-9
+    assert again.to_json() == subgoal.optimize(p, raw.plan, seed=1).to_json()
 
 
 def rrd_verified(path):

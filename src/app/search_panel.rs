@@ -142,11 +142,16 @@ fn search_controls(
         let status = match &s.status {
             Status::Running if s.running => "running".to_string(),
             Status::Running => "paused".to_string(),
-            Status::Solved(p) => format!("solved: {} segments, validated", p.segments.len()),
+            Status::Solved(p) => format!(
+                "solved: {} pick-places, {:.2} m, validated",
+                p.carries(),
+                p.length()
+            ),
             Status::Exhausted => "exhausted: no plan".to_string(),
         };
         ui.label(RichText::new(status).strong());
     }
+    plan_choice(app, ui);
     ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut app.overlays.raw, "raw");
         ui.checkbox(&mut app.overlays.kept, "kept");
@@ -155,6 +160,33 @@ fn search_controls(
         ui.checkbox(&mut app.overlays.edges, "edges");
     });
     action
+}
+
+/// Once solved: the optimized plan's quality, and the choice of the plan played back (the
+/// optimized one, or the search's own).
+fn plan_choice(app: &mut Session, ui: &mut egui::Ui) {
+    let Some(s) = &mut app.stepper else {
+        return;
+    };
+    let Some(o) = s.optimized.as_deref() else {
+        return;
+    };
+    if s.raw_plan().is_none() {
+        return;
+    }
+    ui.label(format!(
+        "optimized: {} pick-places, {:.2} m (in {:.3} s)",
+        o.optimized.carries,
+        o.optimized.length,
+        o.time.as_secs_f64()
+    ));
+    if ui
+        .checkbox(&mut s.show_raw, "play back the raw plan")
+        .changed()
+        && let Some(plan) = s.plan().cloned()
+    {
+        app.playback = Some(super::playback::Playback::new(&s.puzzle, plan));
+    }
 }
 
 fn tree(app: &mut Session, ui: &mut egui::Ui) {

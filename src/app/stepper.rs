@@ -2,11 +2,14 @@
 //! Pause / Reset, and what the UI knows of it, rebuilt from the search's events.
 //!
 //! The worker runs [`ForwardSearch::step`], one iteration at a time, and sends every
-//! iteration's events with the configurations it added; the UI never waits for it.
+//! iteration's events with the configurations it added; the UI never waits for it. When the
+//! search finds a plan, the worker runs the plan optimizer on it before it reports the
+//! solution, so that both the raw and the optimized plan can be shown.
 
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
+use crate::optimize::{Optimized, optimize_found};
 use crate::plan::Plan;
 use crate::puzzle::Puzzle;
 use crate::search::{
@@ -39,6 +42,8 @@ struct Update {
     running: bool,
     /// Commands the worker has taken in so far.
     acked: u64,
+    /// The optimizer's result, with the update that reports the solution.
+    optimized: Option<Box<Optimized>>,
 }
 
 /// One search, as the UI sees it.
@@ -61,6 +66,10 @@ pub struct Stepper {
     pub log: Vec<String>,
     pub counts: Counts,
     pub status: Status,
+    /// The plan optimizer's result once the search is solved.
+    pub optimized: Option<Box<Optimized>>,
+    /// Whether [`Stepper::plan`] is the search's raw plan rather than the optimized one.
+    pub show_raw: bool,
     pub elapsed: Duration,
     /// Whether the worker is running freely (Run) rather than waiting for a Step, as far as
     /// the UI knows (set at once by [`Stepper::run`] and [`Stepper::pause`]).
@@ -85,7 +94,7 @@ impl Stepper {
         let search = ForwardSearch::new(puzzle.clone(), config.clone(), seed);
         std::thread::Builder::new()
             .name("subgoal search".into())
-            .spawn(move || worker(search, cmd_rx, up_tx, ctx))
+            .spawn(move || worker(search, seed, cmd_rx, up_tx, ctx))
             .expect("the search thread starts");
         Self {
             tx,
@@ -101,6 +110,8 @@ impl Stepper {
             log: Vec::new(),
             counts: Counts::default(),
             status: Status::Running,
+            optimized: None,
+            show_raw: false,
             elapsed: Duration::ZERO,
             running: false,
             sent: 0,
@@ -135,8 +146,17 @@ impl Stepper {
         self.status == Status::Running && (self.running || self.acked < self.sent)
     }
 
-    /// The found plan, validated by the search.
+    /// The plan shown: the optimized plan, or the search's own with [`Stepper::show_raw`] (or
+    /// before the optimizer has reported). Both passed the validator.
     pub fn plan(&self) -> Option<&Plan> {
+        match &self.optimized {
+            Some(o) if !self.show_raw && self.raw_plan().is_some() => Some(&o.plan),
+            _ => self.raw_plan(),
+        }
+    }
+
+    /// The plan as the search found it, validated by the search.
+    pub fn raw_plan(&self) -> Option<&Plan> {
         match &self.status {
             Status::Solved(p) => Some(p),
             _ => None,
@@ -183,6 +203,9 @@ impl Stepper {
         }
         self.counts = u.counts;
         self.status = u.status;
+        if u.optimized.is_some() {
+            self.optimized = u.optimized;
+        }
         self.elapsed = u.elapsed;
         self.acked = u.acked;
         // An update sent before the worker saw the latest command says nothing of it.
@@ -208,8 +231,12 @@ impl Stepper {
     }
 }
 
+/// How long the worker's plan optimizer may take, at most.
+const OPTIMIZE_BUDGET: Duration = Duration::from_secs(60);
+
 fn worker(
     mut search: ForwardSearch,
+    seed: u64,
     rx: Receiver<Command>,
     tx: Sender<Update>,
     ctx: Option<egui::Context>,
@@ -225,9 +252,11 @@ fn worker(
                   events: Vec<SearchEvent>,
                   elapsed: Duration,
                   running: bool,
-                  acked: u64| {
+                  acked: u64,
+                  optimized: Option<Box<Optimized>>| {
         let nodes = search.nodes();
         let u = Update {
+            optimized,
             new_nodes: nodes[*sent..].to_vec(),
             visits: nodes.iter().map(|n| n.visits).collect(),
             events,
@@ -250,7 +279,15 @@ fn worker(
         }
         ok
     };
-    if !report(&search, &mut sent, Vec::new(), elapsed, running, acked) {
+    if !report(
+        &search,
+        &mut sent,
+        Vec::new(),
+        elapsed,
+        running,
+        acked,
+        None,
+    ) {
         return;
     }
     loop {
@@ -290,10 +327,28 @@ fn worker(
             if *search.status() != Status::Running || elapsed >= until {
                 running = false;
             }
-            if !report(&search, &mut sent, events, elapsed, running, acked) {
+            let optimized = match search.status() {
+                Status::Solved(plan) => {
+                    let budget = Instant::now() + OPTIMIZE_BUDGET;
+                    Some(Box::new(optimize_found(&search, plan, seed, Some(budget))))
+                }
+                _ => None,
+            };
+            if !report(
+                &search, &mut sent, events, elapsed, running, acked, optimized,
+            ) {
                 return;
             }
-        } else if cmd.is_some() && !report(&search, &mut sent, Vec::new(), elapsed, running, acked)
+        } else if cmd.is_some()
+            && !report(
+                &search,
+                &mut sent,
+                Vec::new(),
+                elapsed,
+                running,
+                acked,
+                None,
+            )
         {
             return;
         }
@@ -367,6 +422,16 @@ mod tests {
         assert!(st.wait_idle(Duration::from_secs(60)));
         assert_eq!(st.counts.iterations, 1);
         assert!(st.plan().is_some(), "the free cube is solved at once");
+        let (raw, opt) = (
+            st.raw_plan().unwrap().clone(),
+            st.optimized.clone().unwrap(),
+        );
+        assert_eq!(st.plan(), Some(&opt.plan), "the optimized plan is shown");
+        assert!(opt.optimized.carries <= raw.carries());
+        assert!(opt.optimized.length <= raw.length() + 1e-9);
+        crate::plan::validate(&p, &opt.plan).expect("the optimized plan is valid");
+        st.show_raw = true;
+        assert_eq!(st.plan(), Some(&raw));
     }
 
     #[test]

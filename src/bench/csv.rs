@@ -22,13 +22,13 @@ fn opt(v: Option<f64>) -> String {
 pub fn runs_csv(records: &[RunRecord]) -> String {
     let mut out = String::from(
         "scene,file,file_hash,method,run,seed,solved,outcome,time,subgoal_time,timeout,\
-         iterations,subproblems,configurations,path_length,pick_places,obstacles,occluded,\
-         version,host,cpu\n",
+         iterations,subproblems,configurations,length,carries,length_raw,carries_raw,\
+         optimize_time,obstacles,occluded,version,host,cpu\n",
     );
     for r in records {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             field(&r.scene),
             field(&r.file),
             r.file_hash,
@@ -43,8 +43,11 @@ pub fn runs_csv(records: &[RunRecord]) -> String {
             r.iterations,
             r.subproblems,
             r.configurations,
-            opt(r.path_length),
-            r.pick_places.map_or_else(String::new, |p| p.to_string()),
+            opt(r.length),
+            r.carries.map_or_else(String::new, |p| p.to_string()),
+            opt(r.length_raw),
+            r.carries_raw.map_or_else(String::new, |p| p.to_string()),
+            r.optimize_time,
             r.obstacles,
             r.occluded,
             field(&r.version),

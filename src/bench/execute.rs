@@ -2,6 +2,7 @@
 
 use std::time::{Duration, Instant};
 
+use crate::optimize::optimize_found;
 use crate::plan::validate;
 use crate::search::{ForwardSearch, Status};
 
@@ -44,12 +45,13 @@ impl Machine {
     }
 }
 
-/// Runs one job to its end or its time budget (`timeout`, seconds). A reported solution is the
-/// search's validated plan, re-checked here once more.
+/// Runs one job to its end or its time budget (`timeout`, seconds), then, when `optimize`, the
+/// plan optimizer on its plan. Both plans are validated here once more.
 pub fn run_job(
     scene: &Scene,
     job: &Job,
     timeout: f64,
+    optimize: bool,
     machine: &Machine,
 ) -> Result<RunRecord, BenchError> {
     let cfg = job.method.config();
@@ -60,19 +62,33 @@ pub fn run_job(
         .clone();
     let time = t0.elapsed().as_secs_f64();
     let counts = search.counts();
-    let (solved, outcome, path_length, pick_places) = match &status {
-        Status::Solved(plan) => {
-            let summary = validate(&scene.puzzle, plan).map_err(|e| BenchError::InvalidPlan {
-                scene: scene.name.clone(),
-                method: job.method.to_string(),
-                seed: job.seed,
-                reason: e.to_string(),
-            })?;
-            (true, "solved", Some(summary.length), Some(summary.carries))
-        }
-        Status::Exhausted => (false, "exhausted", None, None),
-        Status::Running => (false, "timeout", None, None),
+    let invalid = |e: crate::plan::PlanError| BenchError::InvalidPlan {
+        scene: scene.name.clone(),
+        method: job.method.to_string(),
+        seed: job.seed,
+        reason: e.to_string(),
     };
+    let mut quality = None;
+    let mut optimize_time = 0.0;
+    let outcome = match &status {
+        Status::Solved(plan) => {
+            let raw = validate(&scene.puzzle, plan).map_err(invalid)?;
+            let mut done = (raw.carries, raw.length);
+            if optimize {
+                // The optimizer gets a budget of its own, as long as the search's.
+                let budget = Instant::now() + Duration::from_secs_f64(timeout);
+                let o = optimize_found(&search, plan, job.seed, Some(budget));
+                optimize_time = o.time.as_secs_f64();
+                let s = validate(&scene.puzzle, &o.plan).map_err(invalid)?;
+                done = (s.carries, s.length);
+            }
+            quality = Some((raw.carries, raw.length, done.0, done.1));
+            "solved"
+        }
+        Status::Exhausted => "exhausted",
+        Status::Running => "timeout",
+    };
+    let solved = quality.is_some();
     Ok(RunRecord {
         schema: SCHEMA,
         scene: scene.name.clone(),
@@ -89,8 +105,11 @@ pub fn run_job(
         iterations: counts.iterations,
         subproblems: counts.subproblems,
         configurations: search.nodes().len(),
-        path_length,
-        pick_places,
+        length: quality.map(|q| q.3),
+        carries: quality.map(|q| q.2),
+        length_raw: quality.map(|q| q.1),
+        carries_raw: quality.map(|q| q.0),
+        optimize_time,
         obstacles: scene.obstacles,
         occluded: scene.occluded,
         version: machine.version.clone(),

@@ -73,6 +73,9 @@ pub struct BenchSpec {
     pub runs: u32,
     /// Time budget per run, seconds.
     pub timeout: f64,
+    /// Whether every solved run's plan goes through the plan optimizer (its quality is recorded
+    /// before and after).
+    pub optimize: bool,
     /// Runs executed at once (one per thread).
     pub threads: usize,
     pub seed: u64,
@@ -148,7 +151,13 @@ pub fn run_bench(
         })?;
     pool.install(|| {
         todo.par_iter().with_max_len(1).for_each(|job| {
-            let result = run_job(&spec.scenes[job.scene], job, spec.timeout, &machine);
+            let result = run_job(
+                &spec.scenes[job.scene],
+                job,
+                spec.timeout,
+                spec.optimize,
+                &machine,
+            );
             let mut st = state.lock().unwrap_or_else(|p| p.into_inner());
             match result {
                 Ok(r) => {

@@ -11,8 +11,13 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-/// Version of the record schema.
-pub const SCHEMA: u32 = 1;
+/// Version of the record schema this build writes. Version 1 (no optimizer: its
+/// `path_length` and `pick_places` are read as `length` and `carries`, and as their raw values)
+/// is still read.
+pub const SCHEMA: u32 = 2;
+
+/// The oldest schema version still read.
+pub const OLDEST_SCHEMA: u32 = 1;
 
 /// One (scene, method, run) of a bench and its outcome.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -48,10 +53,21 @@ pub struct RunRecord {
     pub subproblems: usize,
     /// Configurations in the search's list L.
     pub configurations: usize,
-    /// Agent path length of the plan, meters.
-    pub path_length: Option<f64>,
-    /// Pick-places of the plan.
-    pub pick_places: Option<usize>,
+    /// Agent path length of the reported plan (after the optimizer), meters.
+    #[serde(alias = "path_length")]
+    pub length: Option<f64>,
+    /// Pick-places of the reported plan (after the optimizer).
+    #[serde(alias = "pick_places")]
+    pub carries: Option<usize>,
+    /// Agent path length of the plan as the search found it, meters.
+    #[serde(default)]
+    pub length_raw: Option<f64>,
+    /// Pick-places of the plan as the search found it.
+    #[serde(default)]
+    pub carries_raw: Option<usize>,
+    /// Wall-clock seconds the plan optimizer took (not part of `time`); 0 when it did not run.
+    #[serde(default)]
+    pub optimize_time: f64,
     /// Movable objects besides the goal object.
     pub obstacles: usize,
     /// Whether an obstacle hides the goal object from the agent at the start.
@@ -122,17 +138,25 @@ pub fn parse_runs(text: &str, path: &Path) -> Result<Vec<RunRecord>, RunsError> 
         if line.trim().is_empty() {
             continue;
         }
-        let r: RunRecord = serde_json::from_str(line).map_err(|e| RunsError::Parse {
+        let mut r: RunRecord = serde_json::from_str(line).map_err(|e| RunsError::Parse {
             path: path.to_path_buf(),
             line: i + 1,
             message: e.to_string(),
         })?;
-        if r.schema != SCHEMA {
+        if !(OLDEST_SCHEMA..=SCHEMA).contains(&r.schema) {
             return Err(RunsError::Parse {
                 path: path.to_path_buf(),
                 line: i + 1,
-                message: format!("schema {} (this version reads {SCHEMA})", r.schema),
+                message: format!(
+                    "schema {} (this version reads {OLDEST_SCHEMA} to {SCHEMA})",
+                    r.schema
+                ),
             });
+        }
+        if r.schema == 1 {
+            // Before the optimizer, the reported plan was the raw plan.
+            r.length_raw = r.length;
+            r.carries_raw = r.carries;
         }
         out.push(r);
     }

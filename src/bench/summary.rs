@@ -61,6 +61,13 @@ pub struct CellStats {
     pub solved_times: Vec<f64>,
     /// Times of the solved runs less the time spent computing subgoals, seconds.
     pub without_subgoals: Vec<f64>,
+    /// Of the solved runs, in run order: the reported plans' pick-places and lengths (meters),
+    /// the raw plans' (before the optimizer), and the optimizer's time (seconds).
+    pub carries: Vec<f64>,
+    pub carries_raw: Vec<f64>,
+    pub lengths: Vec<f64>,
+    pub lengths_raw: Vec<f64>,
+    pub optimize_times: Vec<f64>,
     pub obstacles: usize,
     pub occluded: bool,
 }
@@ -103,6 +110,19 @@ pub fn cells(records: &[RunRecord]) -> BTreeMap<(String, String), CellStats> {
                     .iter()
                     .map(|r| (r.time - r.subgoal_time).max(0.0))
                     .collect(),
+                carries: solved
+                    .iter()
+                    .filter_map(|r| r.carries)
+                    .map(|c| c as f64)
+                    .collect(),
+                carries_raw: solved
+                    .iter()
+                    .filter_map(|r| r.carries_raw)
+                    .map(|c| c as f64)
+                    .collect(),
+                lengths: solved.iter().filter_map(|r| r.length).collect(),
+                lengths_raw: solved.iter().filter_map(|r| r.length_raw).collect(),
+                optimize_times: solved.iter().map(|r| r.optimize_time).collect(),
                 obstacles: rs[0].obstacles,
                 occluded: rs[0].occluded,
             };

@@ -199,9 +199,105 @@ pub fn render(records: &[RunRecord], table: Option<&PaperTable>) -> String {
             scenes.len()
         );
     }
+    if scenes.len() <= MAX_TABLE_SCENES {
+        quality_section(&mut md, &stats, &scenes, &methods);
+    }
     success_section(&mut md, records);
     scaling_section(&mut md, records, &methods);
     md
+}
+
+/// The mean of `v`, or `None`.
+fn mean(v: &[f64]) -> Option<f64> {
+    mean_std(v).map(|(m, _)| m)
+}
+
+/// One plan-quality cell: reported (raw) pick-places, then length.
+fn quality(c: Option<&CellStats>) -> String {
+    let Some(c) = c else {
+        return "n/a".into();
+    };
+    match (
+        mean(&c.carries),
+        mean(&c.carries_raw),
+        mean(&c.lengths),
+        mean(&c.lengths_raw),
+    ) {
+        (Some(k), Some(kr), Some(l), Some(lr)) => {
+            format!("{k:.1} ({kr:.1}) · {l:.1} m ({lr:.1})")
+        }
+        _ => "-".into(),
+    }
+}
+
+fn quality_section(
+    md: &mut String,
+    stats: &BTreeMap<(String, String), CellStats>,
+    scenes: &[String],
+    methods: &[String],
+) {
+    let _ = writeln!(
+        md,
+        "## Plan quality
+"
+    );
+    let _ = writeln!(
+        md,
+        "Per scene and method, over the solved runs: the mean pick-places of the reported plans          (after the plan optimizer), in brackets those of the plans as the search found them,          then the mean agent path length in meters, likewise. The last rows add the means over          the scenes where a method solved at least one run, and give the optimizer's mean          time.
+"
+    );
+    let _ = writeln!(md, "| Scene | {} |", methods.join(" | "));
+    let _ = writeln!(md, "|---|{}", "---|".repeat(methods.len()));
+    for s in scenes {
+        let row: Vec<String> = methods
+            .iter()
+            .map(|m| quality(stats.get(&(s.clone(), m.clone()))))
+            .collect();
+        let _ = writeln!(md, "| {s} | {} |", row.join(" | "));
+    }
+    let cells_of = |m: &String| -> Vec<&CellStats> {
+        scenes
+            .iter()
+            .filter_map(|s| stats.get(&(s.clone(), m.clone())))
+            .collect()
+    };
+    let sums: Vec<String> = methods
+        .iter()
+        .map(|m| {
+            let mut t = [0.0f64; 4];
+            let mut n = 0;
+            for c in cells_of(m) {
+                if let (Some(k), Some(kr), Some(l), Some(lr)) = (
+                    mean(&c.carries),
+                    mean(&c.carries_raw),
+                    mean(&c.lengths),
+                    mean(&c.lengths_raw),
+                ) {
+                    for (a, b) in t.iter_mut().zip([k, kr, l, lr]) {
+                        *a += b;
+                    }
+                    n += 1;
+                }
+            }
+            format!(
+                "{:.1} ({:.1}) · {:.1} m ({:.1}) over {n}",
+                t[0], t[1], t[2], t[3]
+            )
+        })
+        .collect();
+    let _ = writeln!(md, "| **sum of means** | {} |", sums.join(" | "));
+    let times: Vec<String> = methods
+        .iter()
+        .map(|m| {
+            let all: Vec<f64> = cells_of(m)
+                .iter()
+                .flat_map(|c| c.optimize_times.clone())
+                .collect();
+            mean(&all).map_or_else(|| "-".into(), |t| format!("{} s", secs(t)))
+        })
+        .collect();
+    let _ = writeln!(md, "| **optimizer time** | {} |", times.join(" | "));
+    let _ = writeln!(md);
 }
 
 fn success_section(md: &mut String, records: &[RunRecord]) {

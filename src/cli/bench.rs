@@ -36,6 +36,9 @@ pub struct Args {
     /// Time budget per run, seconds.
     #[arg(long, default_value_t = 120.0)]
     timeout: f64,
+    /// Record the plans as the search found them, without the plan optimizer.
+    #[arg(long)]
+    no_optimize: bool,
     /// Runs at once, one per thread. Default: the number of CPUs.
     #[arg(long)]
     jobs: Option<usize>,
@@ -172,6 +175,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
         methods,
         runs: args.runs,
         timeout: args.timeout,
+        optimize: !args.no_optimize,
         threads,
         seed: args.seed,
         shard,

@@ -53,14 +53,24 @@ pub struct OptimizeConfig {
     pub rounds: usize,
 }
 
-impl Default for OptimizeConfig {
-    fn default() -> Self {
+impl OptimizeConfig {
+    /// The optimizer's settings re-planning carries as `sub` does, with the lattice's
+    /// expansions per query capped at [`OPTIMIZE_EXPANSIONS`].
+    pub fn with_sub(mut sub: SubSolveConfig) -> Self {
+        sub.motion.lattice.max_expansions =
+            sub.motion.lattice.max_expansions.min(OPTIMIZE_EXPANSIONS);
         Self {
-            sub: SubSolveConfig::default(),
+            sub,
             regrasp_attempts: 8,
             regrasp_candidates: 6,
             rounds: 4,
         }
+    }
+}
+
+impl Default for OptimizeConfig {
+    fn default() -> Self {
+        Self::with_sub(SubSolveConfig::default())
     }
 }
 
@@ -235,11 +245,6 @@ pub fn optimize_found(
     seed: u64,
     deadline: Option<Instant>,
 ) -> Optimized {
-    let mut sub = search.config().sub;
-    sub.motion.lattice.max_expansions = sub.motion.lattice.max_expansions.min(OPTIMIZE_EXPANSIONS);
-    let cfg = OptimizeConfig {
-        sub,
-        ..OptimizeConfig::default()
-    };
+    let cfg = OptimizeConfig::with_sub(search.config().sub);
     optimize(search.task(), plan, &cfg, seed, deadline)
 }

@@ -1,0 +1,210 @@
+//! The plan optimizer: every plan it returns validates and is no worse than its input; carries
+//! that change nothing go, carries that are needed stay; a seed reproduces the result.
+
+mod common;
+
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use subgoal::geometry::Vec2;
+use subgoal::keyframes::Place;
+use subgoal::optimize::{OptimizeConfig, Optimized, Quality, optimize, optimize_found};
+use subgoal::plan::{Plan, Segment, validate};
+use subgoal::puzzle::Puzzle;
+use subgoal::search::{ForwardSearch, SearchConfig, Status};
+use subgoal::subproblem::{SubSolveConfig, SubStats, Subgoal, sub_solve, to_plan};
+use subgoal::task::Task;
+
+fn load(name: &str) -> Puzzle {
+    subgoal::puzzle::load(&common::own(name))
+        .expect("loads")
+        .puzzle
+}
+
+/// The search's plan for `puzzle` at `seed`, and the optimizer's result on it.
+fn solve_and_optimize(puzzle: &Puzzle, seed: u64) -> (Plan, Optimized) {
+    let mut search = ForwardSearch::new(puzzle.clone(), SearchConfig::default(), seed);
+    let status = search
+        .run(Some(Instant::now() + Duration::from_secs(120)), |_| {})
+        .clone();
+    let Status::Solved(raw) = status else {
+        panic!("{} is solved at seed {seed}: {status:?}", puzzle.name)
+    };
+    let o = optimize_found(&search, &raw, seed, None);
+    (raw, o)
+}
+
+/// The optimizer's promises on one plan: valid, no more pick-places, no longer, and its report
+/// matches the plans.
+fn assert_no_worse(puzzle: &Puzzle, raw: &Plan, o: &Optimized) {
+    let s = validate(puzzle, &o.plan).expect("the optimized plan is valid");
+    assert_eq!(o.raw, Quality::of(raw));
+    assert_eq!(
+        (s.carries, o.optimized.carries),
+        (o.plan.carries(), s.carries)
+    );
+    assert!((s.length - o.optimized.length).abs() < 1e-9);
+    assert!(o.optimized.carries <= o.raw.carries, "{o:?}");
+    assert!(o.optimized.length <= o.raw.length + 1e-6, "{o:?}");
+}
+
+#[test]
+fn optimized_plans_validate_and_are_never_worse() {
+    for (name, seed) in [
+        ("walled-goal", 3),
+        ("four-blocks", 1),
+        ("wall-regrasp", 0),
+        ("slot-30", 3),
+    ] {
+        let p = load(name);
+        let (raw, o) = solve_and_optimize(&p, seed);
+        assert_no_worse(&p, &raw, &o);
+    }
+}
+
+#[test]
+fn a_carry_there_and_back_is_removed() {
+    // The cube carried away and back to where it was, then to the goal: the first two carries
+    // change nothing, and the optimizer keeps one carry.
+    let p = load("free-cube");
+    let task = Task::new(p.clone());
+    let cube = p.goal_object().expect("a goal object");
+    let start = task.start();
+    let home = start.objects[cube];
+    let cfg = SubSolveConfig::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut stats = SubStats::default();
+    let mut state = start.clone();
+    let mut steps = Vec::new();
+    for place in [
+        Place::At(home + Vec2::new(0.0, 0.6)),
+        Place::At(home),
+        Place::InRegion(p.goal),
+    ] {
+        let g = Subgoal {
+            object: cube,
+            place,
+        };
+        let (pp, next) =
+            sub_solve(&task, &state, g, &cfg, &mut rng, &mut stats).expect("the carry plans");
+        steps.push(pp);
+        state = next;
+    }
+    let raw = to_plan(&p, &steps);
+    let summary = validate(&p, &raw).expect("the made-up plan is valid");
+    assert_eq!(summary.carries, 3);
+    let o = optimize(&task, &raw, &OptimizeConfig::default(), 1, None);
+    assert_no_worse(&p, &raw, &o);
+    assert_eq!(o.optimized.carries, 1, "{:?}", o.accepted);
+}
+
+#[test]
+fn a_no_op_carry_is_removed() {
+    // A carry that picks the cube and puts it down where it lies, inserted before the plan's
+    // carry.
+    let p = load("free-cube");
+    let mut raw = Plan::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/free-cube-plan.json"),
+    )
+    .expect("reads");
+    let k = raw
+        .segments
+        .iter()
+        .position(|s| matches!(s, Segment::Carry { .. }))
+        .expect("a carry");
+    let Segment::Carry {
+        object,
+        grasp,
+        path,
+    } = raw.segments[k].clone()
+    else {
+        unreachable!()
+    };
+    raw.segments.insert(
+        k,
+        Segment::Carry {
+            object,
+            grasp,
+            path: vec![path[0], path[0]],
+        },
+    );
+    assert_eq!(validate(&p, &raw).expect("still valid").carries, 2);
+    let o = optimize(
+        &Task::new(p.clone()),
+        &raw,
+        &OptimizeConfig::default(),
+        0,
+        None,
+    );
+    assert_no_worse(&p, &raw, &o);
+    assert_eq!(o.optimized.carries, 1);
+    assert!(o.accepted[0] >= 1, "{:?}", o.accepted);
+}
+
+#[test]
+fn needed_regrasps_stay() {
+    // Each of the Z corridor's three corridors needs a carry of its own (the grasp that
+    // carries along one does not fit the next).
+    let p = load("z-corridor");
+    for seed in [0, 1] {
+        let (raw, o) = solve_and_optimize(&p, seed);
+        assert_no_worse(&p, &raw, &o);
+        assert!(o.optimized.carries >= 3, "{o:?}");
+    }
+}
+
+#[test]
+fn a_seed_reproduces_the_optimized_plan() {
+    let p = load("wall-regrasp");
+    let (raw_a, a) = solve_and_optimize(&p, 1);
+    let (raw_b, b) = solve_and_optimize(&p, 1);
+    assert_eq!(raw_a, raw_b);
+    assert_eq!(a.plan, b.plan);
+    assert_eq!(a.accepted, b.accepted);
+}
+
+#[test]
+fn an_invalid_plan_is_returned_unchanged() {
+    let p = load("free-cube");
+    let mut raw = Plan::load(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/free-cube-plan.json"),
+    )
+    .expect("reads");
+    raw.segments.truncate(1);
+    assert!(validate(&p, &raw).is_err());
+    let o = optimize(&Task::new(p), &raw, &OptimizeConfig::default(), 0, None);
+    assert_eq!(o.plan, raw);
+    assert_eq!(o.candidates, 0);
+}
+
+#[test]
+fn solve_prints_the_raw_plan_and_no_optimize_skips_the_optimizer() {
+    let f = common::own("wall-regrasp");
+    let bin = env!("CARGO_BIN_EXE_subgoal");
+    let run = |extra: &[&str]| {
+        let o = Command::new(bin)
+            .args(["solve", f.to_str().expect("utf-8"), "--seed", "1"])
+            .args(extra)
+            .output()
+            .expect("runs");
+        assert_eq!(o.status.code(), Some(0));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let optimized = run(&[]);
+    let raw = run(&["--no-optimize"]);
+    assert!(optimized.contains("raw plan: path length"), "{optimized}");
+    assert!(!raw.contains("raw plan"), "{raw}");
+    // The raw plan's quality as `solve` reports it is the --no-optimize plan's.
+    let quality = |text: &str, prefix: &str| {
+        text.lines()
+            .find_map(|l| l.strip_prefix(prefix))
+            .map(|rest| rest.split(" pick-places").next().unwrap_or("").to_string())
+            .expect("a quality line")
+    };
+    assert_eq!(
+        quality(&optimized, "raw plan: path length "),
+        quality(&raw, "path length ")
+    );
+}
