@@ -207,8 +207,21 @@ fn reports_are_written_with_plots() {
         md.contains("## Time against the number of obstacles"),
         "{md}"
     );
+    // Plan quality: pick-places 3 (raw 5), length 12 m (raw 14) in every solved run.
+    assert!(md.contains("## Plan quality"), "{md}");
+    assert!(
+        md.contains("| p6-wall | 3.0 (5.0) · 12.0 m (14.0) | 3.0 (5.0) · 12.0 m (14.0) | - |"),
+        "{md}"
+    );
+    assert!(md.contains("| **optimizer time** | 0.010 s |"), "{md}");
     let csv = std::fs::read_to_string(out.join("runs.csv")).unwrap();
     assert_eq!(csv.lines().count(), 6);
+    assert!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .contains("length,carries,length_raw,carries_raw")
+    );
     let required = std::env::var("SUBGOAL_REQUIRE_PLOTS").is_ok_and(|v| v == "1");
     assert!(
         files.warnings.is_empty() || !required,
@@ -221,6 +234,8 @@ fn reports_are_written_with_plots() {
             "fig6-wall.png",
             "scaling.svg",
             "scaling.png",
+            "quality.svg",
+            "quality.png",
         ] {
             assert!(files.written.contains(&out.join(f)), "{f}");
         }

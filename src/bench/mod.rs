@@ -7,6 +7,7 @@ pub mod execute;
 pub mod jobs;
 pub mod paper;
 pub mod plots;
+pub mod quality_plot;
 pub mod runs;
 pub mod summary;
 pub mod table;
@@ -218,7 +219,9 @@ pub struct ReportFiles {
 }
 
 /// Writes the reports of `records` into `out`: table.md, runs.csv, summary.csv, the Fig. 6 box
-/// plots of the scenes in [`FIG6`] that were run, and scaling.svg/.png when the scenes have
+/// plots of the scenes in [`FIG6`] that were run, quality.svg/.png (path length raw and
+/// optimized, per scene, when some run solved and the scenes fit the table), and
+/// scaling.svg/.png when the scenes have
 /// different numbers of obstacles. Every file is written atomically.
 pub fn write_reports(
     records: &[RunRecord],
@@ -255,6 +258,13 @@ pub fn write_reports(
                 Ok(p) => files.written.extend(p),
                 Err(w) => files.warnings.push(w),
             }
+        }
+    }
+    let scenes = table::scenes(records, paper);
+    if records.iter().any(|r| r.solved) && scenes.len() <= table::MAX_TABLE_SCENES {
+        match quality_plot::quality_plot(records, &scenes, &methods, &out.join("quality")) {
+            Ok(p) => files.written.extend(p),
+            Err(w) => files.warnings.push(w),
         }
     }
     let counts: HashSet<usize> = records.iter().map(|r| r.obstacles).collect();

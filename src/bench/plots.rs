@@ -46,12 +46,13 @@ fn font() -> Result<(), String> {
     .clone()
 }
 
-type DrawResult<DB> = Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
+pub(super) type DrawResult<DB> =
+    Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
 const SIZE: (u32, u32) = (900, 560);
 
 /// Writes `stem.svg` and `stem.png` with the same drawing.
-fn both(
+pub(super) fn both(
     stem: &Path,
     draw_svg: impl Fn(DrawingArea<SVGBackend, Shift>) -> DrawResult<SVGBackend>,
     draw_png: impl Fn(DrawingArea<BitMapBackend, Shift>) -> DrawResult<BitMapBackend>,
