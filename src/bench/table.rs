@@ -243,8 +243,11 @@ fn quality_section(
     );
     let _ = writeln!(
         md,
-        "Per scene and method, over the solved runs: the mean pick-places of the reported plans          (after the plan optimizer), in brackets those of the plans as the search found them,          then the mean agent path length in meters, likewise. The last rows add the means over          the scenes where a method solved at least one run, and give the optimizer's mean          time.
-"
+        "Per scene and method, over the solved runs: the mean pick-places of the reported plans \
+         (after the plan optimizer), in brackets those of the plans as the search found them, \
+         then the mean agent path length in meters, likewise. The last rows add the means over \
+         the scenes where a method solved at least one run, and give the optimizer's mean \
+         time.\n"
     );
     let _ = writeln!(md, "| Scene | {} |", methods.join(" | "));
     let _ = writeln!(md, "|---|{}", "---|".repeat(methods.len()));
