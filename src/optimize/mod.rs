@@ -149,6 +149,21 @@ impl Optimizer<'_> {
         self.deadline.is_some_and(|d| Instant::now() >= d)
     }
 
+    /// Realises `steps` after the best plan's first `k` carries and offers the result; returns
+    /// whether it was taken.
+    fn try_after(&mut self, k: usize, steps: &[skeleton::Step]) -> bool {
+        let prefix = self.best.prefix(k);
+        let candidate = skeleton::realise(
+            self.task,
+            prefix,
+            steps,
+            &self.cfg.sub,
+            &mut self.rng,
+            &mut self.stats,
+        );
+        candidate.is_some_and(|c| self.offer(c))
+    }
+
     /// Validates a candidate and takes it if it is better; returns whether it was taken.
     fn offer(&mut self, candidate: Realised) -> bool {
         self.candidates += 1;

@@ -2,7 +2,7 @@
 //! [`crate::optimize`]); each returns how many changes it made.
 
 use super::Optimizer;
-use super::skeleton::{Realised, Step, realise, with_grasp};
+use super::skeleton::{Realised, Step, with_grasp};
 use crate::geometry::{Mover, Vec2};
 use crate::keyframes::{self, Place};
 use crate::motion::{self, length};
@@ -28,16 +28,7 @@ fn sweep_remove(opt: &mut Optimizer<'_>, noops_only: bool) -> usize {
             continue;
         }
         let rest = opt.best.skeleton().split_off(k + 1);
-        let prefix = opt.best.prefix(k);
-        let candidate = realise(
-            opt.task,
-            prefix,
-            &rest,
-            &opt.cfg.sub,
-            &mut opt.rng,
-            &mut opt.stats,
-        );
-        if candidate.is_some_and(|c| opt.offer(c)) {
+        if opt.try_after(k, &rest) {
             // The carry that followed is now carry k: try it too.
             accepted += 1;
             continue;
@@ -84,16 +75,7 @@ pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
                 }];
                 steps.extend_from_slice(&skeleton[i + 1..j]);
                 steps.extend_from_slice(&skeleton[j + 1..]);
-                let prefix = opt.best.prefix(i);
-                let candidate = realise(
-                    opt.task,
-                    prefix,
-                    &steps,
-                    &opt.cfg.sub,
-                    &mut opt.rng,
-                    &mut opt.stats,
-                );
-                if candidate.is_some_and(|c| opt.offer(c)) {
+                if opt.try_after(i, &steps) {
                     accepted += 1;
                     break 'runs;
                 }
@@ -167,16 +149,7 @@ fn split_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
             },
         ];
         steps.extend_from_slice(&skeleton[last + 1..]);
-        let prefix = opt.best.prefix(i);
-        let candidate = realise(
-            opt.task,
-            prefix,
-            &steps,
-            &opt.cfg.sub,
-            &mut opt.rng,
-            &mut opt.stats,
-        );
-        if candidate.is_some_and(|c| opt.offer(c)) {
+        if opt.try_after(i, &steps) {
             return true;
         }
     }
