@@ -157,9 +157,27 @@ impl Solver<'_> {
         rng: &mut impl Rng,
         stats: &mut SubStats,
     ) -> Result<Vec<PickPlace>, SolveFailure> {
+        self.solve_moving(state, cfg, None, deadline, rng, stats)
+    }
+
+    /// [`Solver::solve`] over the skeletons that move only objects of `moving` (all objects
+    /// when `None`; the goal object is always moved).
+    pub fn solve_moving(
+        &self,
+        state: &State,
+        cfg: &SolveConfig,
+        moving: Option<&[usize]>,
+        deadline: Option<Instant>,
+        rng: &mut impl Rng,
+        stats: &mut SubStats,
+    ) -> Result<Vec<PickPlace>, SolveFailure> {
         let mut deepest = SolveFailure::ModeSwitch;
         let late = || deadline.is_some_and(|d| Instant::now() >= d);
-        for skeleton in skeletons(state.objects.len(), self.task.goal_object(), cfg.max_depth) {
+        let goal = self.task.goal_object();
+        let allowed =
+            |s: &Vec<usize>| moving.is_none_or(|m| s.iter().all(|o| *o == goal || m.contains(o)));
+        let all = skeletons(state.objects.len(), goal, cfg.max_depth);
+        for skeleton in all.into_iter().filter(allowed) {
             if late() {
                 return Err(SolveFailure::Timeout);
             }

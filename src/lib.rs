@@ -26,6 +26,7 @@ pub mod app;
 pub mod bench;
 pub mod fsutil;
 pub mod geometry;
+pub mod improve;
 pub mod keyframes;
 pub mod lgp;
 pub mod motion;

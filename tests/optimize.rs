@@ -9,11 +9,12 @@ use std::time::{Duration, Instant};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use subgoal::geometry::Vec2;
+use subgoal::improve::Improver;
 use subgoal::keyframes::Place;
 use subgoal::optimize::{OptimizeConfig, Optimized, Quality, optimize, optimize_found};
 use subgoal::plan::{Plan, Segment, validate};
 use subgoal::puzzle::Puzzle;
-use subgoal::search::{ForwardSearch, SearchConfig, Status};
+use subgoal::search::{ForwardSearch, SearchConfig, SearchEvent, Status};
 use subgoal::subproblem::{SubSolveConfig, SubStats, Subgoal, sub_solve, to_plan};
 use subgoal::task::Task;
 
@@ -207,4 +208,88 @@ fn solve_prints_the_raw_plan_and_no_optimize_skips_the_optimizer() {
         quality(&optimized, "raw plan: path length "),
         quality(&raw, "path length ")
     );
+}
+
+/// The improver's rounds on `puzzle` at `seed` after the optimized first plan: the first plan,
+/// the events and the best plan.
+fn improve(puzzle: &Puzzle, seed: u64, rounds: usize) -> (Plan, Vec<SearchEvent>, Improver) {
+    let (_, first) = solve_and_optimize(puzzle, seed);
+    let mut imp = Improver::new(
+        puzzle.clone(),
+        SearchConfig::default(),
+        seed,
+        first.plan.clone(),
+    );
+    let mut events = Vec::new();
+    imp.run(None, Some(rounds), || false, |e| events.push(e.clone()));
+    (first.plan, events, imp)
+}
+
+#[test]
+fn improvements_validate_get_better_each_time_and_a_seed_reproduces_them() {
+    let p = load("walled-goal");
+    let (first, events, imp) = improve(&p, 0, 6);
+    assert_eq!(imp.rounds(), 6);
+    assert_eq!(imp.improvements(), events.len());
+    let mut q = Quality::of(&first);
+    for e in &events {
+        let SearchEvent::Improved(i) = e else {
+            panic!("only improvements are reported: {e:?}")
+        };
+        let s = validate(&p, &i.plan).expect("an improved plan is valid");
+        assert_eq!((s.carries, s.length), (i.carries, i.length));
+        assert!(
+            i.carries < q.carries || (i.carries == q.carries && i.length < q.length - 1e-3),
+            "{i:?} improves on {q:?}"
+        );
+        q = Quality::of(&i.plan);
+    }
+    assert_eq!(
+        imp.best(),
+        &events.last().map_or(first.clone(), |e| match e {
+            SearchEvent::Improved(i) => i.plan.clone(),
+            _ => unreachable!(),
+        })
+    );
+    // Walled-goal's first plan goes around the long way at seed 0: a restart finds a shorter one.
+    assert!(
+        imp.quality().length < Quality::of(&first).length - 0.1,
+        "{events:?}"
+    );
+    let (_, again, imp2) = improve(&p, 0, 6);
+    assert_eq!(again, events);
+    assert_eq!(imp2.best(), imp.best());
+}
+
+#[test]
+fn solve_improve_reports_the_rounds_and_a_round_limit_reproduces_the_plan() {
+    let f = common::own("walled-goal");
+    let bin = env!("CARGO_BIN_EXE_subgoal");
+    let dir = std::env::temp_dir().join(format!("subgoal-improve-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let run = |out: &str| {
+        let plan = dir.join(out);
+        let o = Command::new(bin)
+            .args(["solve", f.to_str().expect("utf-8"), "--seed", "2"])
+            .args(["--improve", "600", "--improve-rounds", "3", "--plan-out"])
+            .arg(&plan)
+            .output()
+            .expect("runs");
+        assert_eq!(o.status.code(), Some(0));
+        let text = String::from_utf8_lossy(&o.stdout).into_owned();
+        (text, std::fs::read_to_string(plan).expect("plan written"))
+    };
+    let (text, a) = run("a.json");
+    let (_, b) = run("b.json");
+    assert!(text.contains("in 3 rounds"), "{text}");
+    assert_eq!(a, b);
+    let plan = Plan::from_json_str(&a, std::path::Path::new("a.json")).expect("reads");
+    validate(&load("walled-goal"), &plan).expect("valid");
+    let bad = Command::new(bin)
+        .args(["solve", f.to_str().expect("utf-8"), "--improve=-1"])
+        .output()
+        .expect("runs");
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--improve"));
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use subgoal::motion::Planner;
-use subgoal::search::{Method, SearchConfig, SearchEvent, Status};
+use subgoal::search::{ImproveSource, Method, SearchConfig, SearchEvent, Status};
 
 use crate::plan::Plan;
 use crate::puzzle::Puzzle;
@@ -438,6 +438,23 @@ fn event_dict<'py>(
             "InvalidPlan"
         }
         SearchEvent::Exhausted => "Exhausted",
+        SearchEvent::Improved(i) => {
+            d.set_item("round", i.round)?;
+            d.set_item("carries", i.carries)?;
+            d.set_item("length", i.length)?;
+            let source = match i.source {
+                ImproveSource::Restart { seed } => format!("restart {seed}"),
+                ImproveSource::Skeleton { max_depth } => format!("skeleton {max_depth}"),
+            };
+            d.set_item("source", source)?;
+            d.set_item(
+                "plan",
+                Plan {
+                    inner: i.plan.clone(),
+                },
+            )?;
+            "Improved"
+        }
     };
     d.set_item("kind", kind)?;
     Ok(d)

@@ -3,7 +3,9 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use subgoal::improve::Improver;
 use subgoal::motion::Planner;
+use subgoal::optimize::Quality;
 use subgoal::plan::{Plan, Segment, validate};
 use subgoal::search::{ForwardSearch, Method, SearchConfig, Status};
 
@@ -47,6 +49,14 @@ pub struct Args {
     /// Report the plan as the search found it, without the plan optimizer.
     #[arg(long)]
     no_optimize: bool,
+    /// After the first plan, keep looking for better plans (fewer pick-places, then shorter)
+    /// for this many seconds: the anytime improvement (docs/planner.md). 0: off.
+    #[arg(long, value_name = "S", default_value_t = 0.0)]
+    improve: f64,
+    /// Stop the improvement after this many rounds, so that the result does not depend on the
+    /// machine's speed (the improvement's budget still applies).
+    #[arg(long, value_name = "N")]
+    improve_rounds: Option<usize>,
     /// Print every event of the search as it happens.
     #[arg(short, long)]
     verbose: bool,
@@ -104,6 +114,12 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     if let Some(d) = &args.demos {
         subgoal::puzzle::Demos::load(d)?.apply(&mut p, d)?;
     }
+    if !(args.improve.is_finite() && args.improve >= 0.0) {
+        anyhow::bail!(
+            "--improve must be zero or a positive number of seconds, got {}",
+            args.improve
+        );
+    }
     let cfg = config(&args);
     let name = cfg.name();
     let t0 = Instant::now();
@@ -140,6 +156,38 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
         let o = subgoal::optimize::optimize_found(&search, plan, args.seed, Some(budget));
         status = Status::Solved(o.plan.clone());
         optimized = Some(o);
+    }
+    // The anytime improvement, with its own budget.
+    let mut improved = None;
+    if let Status::Solved(plan) = &status
+        && args.improve > 0.0
+        && !interrupted.load(std::sync::atomic::Ordering::Relaxed)
+    {
+        let t = Instant::now();
+        let budget = t + Duration::from_secs_f64(args.improve);
+        let mut imp = Improver::new(p.clone(), search.config().clone(), args.seed, plan.clone());
+        let stop = || interrupted.load(std::sync::atomic::Ordering::Relaxed);
+        let mut failed = None;
+        imp.run(Some(budget), args.improve_rounds, stop, |e| {
+            if args.verbose {
+                eprintln!(
+                    "[{:8.3} s] {}",
+                    t0.elapsed().as_secs_f64(),
+                    e.describe(&names)
+                );
+            }
+            if failed.is_none()
+                && let Err(err) = super::recording::event(&mut recorder, e, search.nodes())
+            {
+                failed = Some(err);
+            }
+        });
+        if let Some(err) = failed {
+            return Err(err);
+        }
+        let first = Quality::of(plan);
+        improved = Some((imp.rounds(), imp.improvements(), t.elapsed(), first));
+        status = Status::Solved(imp.best().clone());
     }
     super::recording::finish(&mut recorder, search.nodes(), &status)?;
     if interrupted.load(std::sync::atomic::Ordering::Relaxed) && status == Status::Running {
@@ -184,6 +232,14 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                     } else {
                         ""
                     }
+                );
+            }
+            if let Some((rounds, n, time, first)) = improved {
+                println!(
+                    "improved {n} times in {rounds} rounds ({:.3} s) from path length {:.3} m, {} pick-places",
+                    time.as_secs_f64(),
+                    first.length,
+                    first.carries
                 );
             }
             if let Some(out) = &args.plan_out {

@@ -82,6 +82,21 @@ impl Plan {
             .count()
     }
 
+    /// The indices in `puzzle` of the objects the plan carries, in the order of their first
+    /// carry, each once; names that are not the puzzle's are skipped.
+    pub fn moved_objects(&self, puzzle: &crate::puzzle::Puzzle) -> Vec<usize> {
+        let mut out = Vec::new();
+        for s in &self.segments {
+            if let Segment::Carry { object, .. } = s
+                && let Some(i) = puzzle.objects.iter().position(|o| &o.name == object)
+                && !out.contains(&i)
+            {
+                out.push(i);
+            }
+        }
+        out
+    }
+
     /// Parses plan JSON; `path` is used in error messages only.
     pub fn from_json_str(text: &str, path: &Path) -> Result<Plan, LoadError> {
         let plan: Plan = serde_json::from_str(text).map_err(|e| LoadError {

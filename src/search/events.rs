@@ -27,6 +27,30 @@ pub struct Failure {
     pub reason: SubFailure,
 }
 
+/// Where an anytime improvement round looked for a better plan (see [`crate::improve`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ImproveSource {
+    /// Alg. 1 run again from x0 with this seed, its plan then optimized.
+    Restart { seed: u64 },
+    /// The skeleton search from x0 bounded to skeletons of at most `max_depth` pick-places
+    /// (fewer than the best plan's), its plan then optimized.
+    Skeleton { max_depth: usize },
+}
+
+/// A better plan found after the first one: fewer pick-places, or as many and a shorter path.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Improvement {
+    /// The improvement round that found it (1 is the first round after the first plan).
+    pub round: usize,
+    pub source: ImproveSource,
+    /// Pick-places of the new plan.
+    pub carries: usize,
+    /// The new plan's agent path, meters.
+    pub length: f64,
+    /// The new plan; it has passed the validator.
+    pub plan: Plan,
+}
+
 /// One event of the forward search. Node indices refer to [`super::ForwardSearch::nodes`].
 #[derive(Debug, Clone, PartialEq)]
 pub enum SearchEvent {
@@ -63,6 +87,8 @@ pub enum SearchEvent {
     InvalidPlan { node: usize, reason: String },
     /// Every configuration was tried twice: no plan.
     Exhausted,
+    /// After the first plan, the anytime improvement found a better one.
+    Improved(Improvement),
 }
 
 impl SearchEvent {
@@ -125,6 +151,18 @@ impl SearchEvent {
                 format!("x{node}: BUG: the plan found is invalid: {reason}")
             }
             SearchEvent::Exhausted => "every configuration was tried twice".to_string(),
+            SearchEvent::Improved(i) => {
+                let from = match i.source {
+                    ImproveSource::Restart { seed } => format!("Alg. 1 restarted with seed {seed}"),
+                    ImproveSource::Skeleton { max_depth } => {
+                        format!("skeletons of at most {max_depth} pick-places")
+                    }
+                };
+                format!(
+                    "improved in round {}: {} pick-places, {:.3} m ({from}), validated",
+                    i.round, i.carries, i.length
+                )
+            }
         }
     }
 }

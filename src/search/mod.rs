@@ -18,7 +18,7 @@ mod reject;
 mod tree;
 
 pub use config::{Method, Preset, SearchConfig, UnknownName};
-pub use events::{Failure, Proposal, SearchEvent};
+pub use events::{Failure, ImproveSource, Improvement, Proposal, SearchEvent};
 pub use reject::{MAX_SIMILAR, similarity_key};
 
 use std::time::Instant;
