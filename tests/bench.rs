@@ -35,6 +35,7 @@ fn spec(out: &Path, shard: Option<(u64, u64)>) -> BenchSpec {
         runs: 2,
         timeout: 30.0,
         optimize: true,
+        improve: 0.0,
         threads: 2,
         seed: 11,
         shard,
@@ -154,6 +155,11 @@ fn reports_are_written_with_plots() {
         length_raw: Some(14.0),
         carries_raw: Some(5),
         optimize_time: 0.01,
+        length_optimized: Some(12.0),
+        carries_optimized: Some(3),
+        improve: 0.0,
+        improve_rounds: 0,
+        improvements: 0,
         obstacles: 0,
         occluded: false,
         version: "t".into(),
@@ -214,6 +220,28 @@ fn reports_are_written_with_plots() {
         "{md}"
     );
     assert!(md.contains("| **optimizer time** | 0.010 s |"), "{md}");
+    assert!(!md.contains("improvement rounds"), "{md}");
+    // With the anytime improvement, the first optimized plan's quality in braces and the
+    // rounds.
+    let improved: Vec<RunRecord> = rs
+        .iter()
+        .map(|r| RunRecord {
+            carries: Some(2),
+            length: Some(9.0),
+            improve: 5.0,
+            improve_rounds: 7,
+            improvements: 1,
+            ..r.clone()
+        })
+        .collect();
+    let out2 = tmp("report-improved");
+    write_reports(&improved, &out2, None).unwrap();
+    let md2 = std::fs::read_to_string(out2.join("table.md")).unwrap();
+    assert!(
+        md2.contains("| p6-wall | 2.0 {3.0} (5.0) · 9.0 m {12.0} (14.0) |"),
+        "{md2}"
+    );
+    assert!(md2.contains("| **improvement rounds** | 7.0 |"), "{md2}");
     let csv = std::fs::read_to_string(out.join("runs.csv")).unwrap();
     assert_eq!(csv.lines().count(), 6);
     assert!(
@@ -295,6 +323,25 @@ fn a_schema_1_record_reads_with_its_plan_as_the_raw_plan() {
     assert_eq!((rs[0].carries, rs[0].carries_raw), (Some(7), Some(7)));
     assert_eq!((rs[0].length, rs[0].length_raw), (Some(17.9), Some(17.9)));
     assert_eq!(rs[0].optimize_time, 0.0);
+    assert_eq!(
+        (rs[0].carries_optimized, rs[0].length_optimized),
+        (Some(7), Some(17.9))
+    );
+    // Schema 2 (an optimizer, no anytime improvement): its plan is also the optimized one.
+    let v2 = v1
+        .replace("\"schema\":1", "\"schema\":2")
+        .replace("\"pick_places\":7", "\"carries\":3,\"carries_raw\":7")
+        .replace(
+            "\"path_length\":17.9",
+            "\"length\":12.5,\"length_raw\":17.9",
+        );
+    std::fs::write(&p, format!("{v2}\n")).unwrap();
+    let r2 = &read_runs(&p).unwrap()[0];
+    assert_eq!(
+        (r2.carries, r2.carries_optimized, r2.carries_raw),
+        (Some(3), Some(3), Some(7))
+    );
+    assert_eq!((r2.length_optimized, r2.improve), (Some(12.5), 0.0));
     // Written back, it is a record of the current schema's fields.
     let line = serde_json::to_string(&rs[0]).unwrap();
     assert!(
@@ -303,11 +350,11 @@ fn a_schema_1_record_reads_with_its_plan_as_the_raw_plan() {
     );
     std::fs::write(
         &p,
-        format!("{}\n", v1.replace("\"schema\":1", "\"schema\":3")),
+        format!("{}\n", v1.replace("\"schema\":1", "\"schema\":4")),
     )
     .unwrap();
     let e = read_runs(&p).unwrap_err().to_string();
-    assert!(e.contains("schema 3"), "{e}");
+    assert!(e.contains("schema 4"), "{e}");
 }
 
 fn subgoal(args: &[&str]) -> std::process::Output {

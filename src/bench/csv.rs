@@ -23,12 +23,13 @@ pub fn runs_csv(records: &[RunRecord]) -> String {
     let mut out = String::from(
         "scene,file,file_hash,method,run,seed,solved,outcome,time,subgoal_time,timeout,\
          iterations,subproblems,configurations,length,carries,length_raw,carries_raw,\
-         optimize_time,obstacles,occluded,version,host,cpu\n",
+         optimize_time,length_optimized,carries_optimized,improve,improve_rounds,improvements,\
+         obstacles,occluded,version,host,cpu\n",
     );
     for r in records {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             field(&r.scene),
             field(&r.file),
             r.file_hash,
@@ -48,6 +49,12 @@ pub fn runs_csv(records: &[RunRecord]) -> String {
             opt(r.length_raw),
             r.carries_raw.map_or_else(String::new, |p| p.to_string()),
             r.optimize_time,
+            opt(r.length_optimized),
+            r.carries_optimized
+                .map_or_else(String::new, |p| p.to_string()),
+            r.improve,
+            r.improve_rounds,
+            r.improvements,
             r.obstacles,
             r.occluded,
             field(&r.version),

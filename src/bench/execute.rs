@@ -2,6 +2,7 @@
 
 use std::time::{Duration, Instant};
 
+use crate::improve::Improver;
 use crate::optimize::optimize_found;
 use crate::plan::validate;
 use crate::search::{ForwardSearch, Status};
@@ -45,15 +46,26 @@ impl Machine {
     }
 }
 
-/// Runs one job to its end or its time budget (`timeout`, seconds), then, when `optimize`, the
-/// plan optimizer on its plan. Both plans are validated here once more.
+/// What a job does after its search, and the search's budget.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JobSettings {
+    /// Time budget of the search, seconds.
+    pub timeout: f64,
+    /// Whether a solved run's plan goes through the plan optimizer.
+    pub optimize: bool,
+    /// Budget of the anytime improvement after the first plan, seconds (0: none).
+    pub improve: f64,
+}
+
+/// Runs one job to its end or its time budget, then, as `settings` say, the plan optimizer on
+/// its plan and the anytime improvement. Every plan is validated here once more.
 pub fn run_job(
     scene: &Scene,
     job: &Job,
-    timeout: f64,
-    optimize: bool,
+    settings: &JobSettings,
     machine: &Machine,
 ) -> Result<RunRecord, BenchError> {
+    let (timeout, optimize) = (settings.timeout, settings.optimize);
     let cfg = job.method.config();
     let t0 = Instant::now();
     let mut search = ForwardSearch::new(scene.puzzle.clone(), cfg, job.seed);
@@ -70,6 +82,8 @@ pub fn run_job(
     };
     let mut quality = None;
     let mut optimize_time = 0.0;
+    let mut optimized = None;
+    let (mut rounds, mut improvements) = (0, 0);
     let outcome = match &status {
         Status::Solved(plan) => {
             let raw = validate(&scene.puzzle, plan).map_err(invalid)?;
@@ -81,8 +95,24 @@ pub fn run_job(
                 optimize_time = o.time.as_secs_f64();
                 let s = validate(&scene.puzzle, &o.plan).map_err(invalid)?;
                 done = (s.carries, s.length);
+                optimized = Some(o.plan);
             }
-            quality = Some((raw.carries, raw.length, done.0, done.1));
+            let first = done;
+            if settings.improve > 0.0 {
+                let t = Instant::now() + Duration::from_secs_f64(settings.improve);
+                let start = optimized.unwrap_or_else(|| plan.clone());
+                let mut imp = Improver::new(
+                    scene.puzzle.clone(),
+                    search.config().clone(),
+                    job.seed,
+                    start,
+                );
+                imp.run(Some(t), None, || false, |_| {});
+                let s = validate(&scene.puzzle, imp.best()).map_err(invalid)?;
+                done = (s.carries, s.length);
+                (rounds, improvements) = (imp.rounds(), imp.improvements());
+            }
+            quality = Some((raw.carries, raw.length, done.0, done.1, first));
             "solved"
         }
         Status::Exhausted => "exhausted",
@@ -110,6 +140,11 @@ pub fn run_job(
         length_raw: quality.map(|q| q.1),
         carries_raw: quality.map(|q| q.0),
         optimize_time,
+        length_optimized: quality.map(|q| q.4.1),
+        carries_optimized: quality.map(|q| q.4.0),
+        improve: settings.improve,
+        improve_rounds: rounds,
+        improvements,
         obstacles: scene.obstacles,
         occluded: scene.occluded,
         version: machine.version.clone(),

@@ -18,7 +18,7 @@ use std::sync::Mutex;
 
 use rayon::prelude::*;
 
-pub use execute::{Machine, run_job};
+pub use execute::{JobSettings, Machine, run_job};
 pub use jobs::{
     Job, Scene, jobs, load_scene, parse_methods, parse_shard, run_seed, scene_files, shard,
 };
@@ -77,6 +77,8 @@ pub struct BenchSpec {
     /// Whether every solved run's plan goes through the plan optimizer (its quality is recorded
     /// before and after).
     pub optimize: bool,
+    /// Budget of the anytime improvement after each solved run's first plan, seconds (0: none).
+    pub improve: f64,
     /// Runs executed at once (one per thread).
     pub threads: usize,
     pub seed: u64,
@@ -152,13 +154,12 @@ pub fn run_bench(
         })?;
     pool.install(|| {
         todo.par_iter().with_max_len(1).for_each(|job| {
-            let result = run_job(
-                &spec.scenes[job.scene],
-                job,
-                spec.timeout,
-                spec.optimize,
-                &machine,
-            );
+            let settings = JobSettings {
+                timeout: spec.timeout,
+                optimize: spec.optimize,
+                improve: spec.improve,
+            };
+            let result = run_job(&spec.scenes[job.scene], job, &settings, &machine);
             let mut st = state.lock().unwrap_or_else(|p| p.into_inner());
             match result {
                 Ok(r) => {

@@ -11,10 +11,11 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-/// Version of the record schema this build writes. Version 1 (no optimizer: its
-/// `path_length` and `pick_places` are read as `length` and `carries`, and as their raw values)
-/// is still read.
-pub const SCHEMA: u32 = 2;
+/// Version of the record schema this build writes. Version 2 (no anytime improvement: its
+/// optimized values are read as `carries_optimized` and `length_optimized` too) and version 1
+/// (no optimizer: its `path_length` and `pick_places` are read as `length` and `carries`, and
+/// as their raw and optimized values) are still read.
+pub const SCHEMA: u32 = 3;
 
 /// The oldest schema version still read.
 pub const OLDEST_SCHEMA: u32 = 1;
@@ -53,10 +54,11 @@ pub struct RunRecord {
     pub subproblems: usize,
     /// Configurations in the search's list L.
     pub configurations: usize,
-    /// Agent path length of the reported plan (after the optimizer), meters.
+    /// Agent path length of the reported plan (after the optimizer and any anytime
+    /// improvement), meters.
     #[serde(alias = "path_length")]
     pub length: Option<f64>,
-    /// Pick-places of the reported plan (after the optimizer).
+    /// Pick-places of the reported plan (after the optimizer and any anytime improvement).
     #[serde(alias = "pick_places")]
     pub carries: Option<usize>,
     /// Agent path length of the plan as the search found it, meters.
@@ -68,6 +70,22 @@ pub struct RunRecord {
     /// Wall-clock seconds the plan optimizer took (not part of `time`); 0 when it did not run.
     #[serde(default)]
     pub optimize_time: f64,
+    /// Agent path length of the first plan after the optimizer, before the anytime
+    /// improvement, meters.
+    #[serde(default)]
+    pub length_optimized: Option<f64>,
+    /// Pick-places of the first plan after the optimizer, before the anytime improvement.
+    #[serde(default)]
+    pub carries_optimized: Option<usize>,
+    /// The anytime improvement's budget, seconds (0: it did not run).
+    #[serde(default)]
+    pub improve: f64,
+    /// Improvement rounds completed.
+    #[serde(default)]
+    pub improve_rounds: usize,
+    /// Rounds that found a better plan.
+    #[serde(default)]
+    pub improvements: usize,
     /// Movable objects besides the goal object.
     pub obstacles: usize,
     /// Whether an obstacle hides the goal object from the agent at the start.
@@ -157,6 +175,11 @@ pub fn parse_runs(text: &str, path: &Path) -> Result<Vec<RunRecord>, RunsError> 
             // Before the optimizer, the reported plan was the raw plan.
             r.length_raw = r.length;
             r.carries_raw = r.carries;
+        }
+        if r.schema <= 2 {
+            // Before the anytime improvement, the reported plan was the optimized one.
+            r.length_optimized = r.length;
+            r.carries_optimized = r.carries;
         }
         out.push(r);
     }

@@ -68,6 +68,12 @@ pub struct CellStats {
     pub lengths: Vec<f64>,
     pub lengths_raw: Vec<f64>,
     pub optimize_times: Vec<f64>,
+    /// Of the solved runs, the first plans' pick-places and lengths after the optimizer, before
+    /// the anytime improvement (equal to the reported ones where it did not run).
+    pub carries_optimized: Vec<f64>,
+    pub lengths_optimized: Vec<f64>,
+    /// Improvement rounds completed per solved run, where the anytime improvement ran.
+    pub improve_rounds: Vec<f64>,
     pub obstacles: usize,
     pub occluded: bool,
 }
@@ -123,6 +129,17 @@ pub fn cells(records: &[RunRecord]) -> BTreeMap<(String, String), CellStats> {
                 lengths: solved.iter().filter_map(|r| r.length).collect(),
                 lengths_raw: solved.iter().filter_map(|r| r.length_raw).collect(),
                 optimize_times: solved.iter().map(|r| r.optimize_time).collect(),
+                carries_optimized: solved
+                    .iter()
+                    .filter_map(|r| r.carries_optimized)
+                    .map(|c| c as f64)
+                    .collect(),
+                lengths_optimized: solved.iter().filter_map(|r| r.length_optimized).collect(),
+                improve_rounds: solved
+                    .iter()
+                    .filter(|r| r.improve > 0.0)
+                    .map(|r| r.improve_rounds as f64)
+                    .collect(),
                 obstacles: rs[0].obstacles,
                 occluded: rs[0].occluded,
             };

@@ -217,13 +217,19 @@ fn quality(c: Option<&CellStats>) -> String {
     let Some(c) = c else {
         return "n/a".into();
     };
+    let improved = !c.improve_rounds.is_empty();
     match (
         mean(&c.carries),
         mean(&c.carries_raw),
         mean(&c.lengths),
         mean(&c.lengths_raw),
+        mean(&c.carries_optimized),
+        mean(&c.lengths_optimized),
     ) {
-        (Some(k), Some(kr), Some(l), Some(lr)) => {
+        (Some(k), Some(kr), Some(l), Some(lr), Some(ko), Some(lo)) if improved => {
+            format!("{k:.1} {{{ko:.1}}} ({kr:.1}) · {l:.1} m {{{lo:.1}}} ({lr:.1})")
+        }
+        (Some(k), Some(kr), Some(l), Some(lr), _, _) => {
             format!("{k:.1} ({kr:.1}) · {l:.1} m ({lr:.1})")
         }
         _ => "-".into(),
@@ -249,6 +255,15 @@ fn quality_section(
          the scenes where a method solved at least one run, and give the optimizer's mean \
          time.\n"
     );
+    let improved = stats.values().any(|c| !c.improve_rounds.is_empty());
+    if improved {
+        let _ = writeln!(
+            md,
+            "The runs had an anytime improvement after their first plan (`--improve`): the \
+             reported plans are its best, in braces the first plans after the optimizer, and \
+             the last row gives the mean improvement rounds completed.\n"
+        );
+    }
     let _ = writeln!(md, "| Scene | {} |", methods.join(" | "));
     let _ = writeln!(md, "|---|{}", "---|".repeat(methods.len()));
     for s in scenes {
@@ -267,25 +282,34 @@ fn quality_section(
     let sums: Vec<String> = methods
         .iter()
         .map(|m| {
-            let mut t = [0.0f64; 4];
+            let mut t = [0.0f64; 6];
             let mut n = 0;
             for c in cells_of(m) {
-                if let (Some(k), Some(kr), Some(l), Some(lr)) = (
+                if let (Some(k), Some(kr), Some(l), Some(lr), Some(ko), Some(lo)) = (
                     mean(&c.carries),
                     mean(&c.carries_raw),
                     mean(&c.lengths),
                     mean(&c.lengths_raw),
+                    mean(&c.carries_optimized),
+                    mean(&c.lengths_optimized),
                 ) {
-                    for (a, b) in t.iter_mut().zip([k, kr, l, lr]) {
+                    for (a, b) in t.iter_mut().zip([k, kr, l, lr, ko, lo]) {
                         *a += b;
                     }
                     n += 1;
                 }
             }
-            format!(
-                "{:.1} ({:.1}) · {:.1} m ({:.1}) over {n}",
-                t[0], t[1], t[2], t[3]
-            )
+            if improved {
+                format!(
+                    "{:.1} {{{:.1}}} ({:.1}) · {:.1} m {{{:.1}}} ({:.1}) over {n}",
+                    t[0], t[4], t[1], t[2], t[5], t[3]
+                )
+            } else {
+                format!(
+                    "{:.1} ({:.1}) · {:.1} m ({:.1}) over {n}",
+                    t[0], t[1], t[2], t[3]
+                )
+            }
         })
         .collect();
     let _ = writeln!(md, "| **sum of means** | {} |", sums.join(" | "));
@@ -300,6 +324,19 @@ fn quality_section(
         })
         .collect();
     let _ = writeln!(md, "| **optimizer time** | {} |", times.join(" | "));
+    if improved {
+        let rounds: Vec<String> = methods
+            .iter()
+            .map(|m| {
+                let all: Vec<f64> = cells_of(m)
+                    .iter()
+                    .flat_map(|c| c.improve_rounds.clone())
+                    .collect();
+                mean(&all).map_or_else(|| "-".into(), |r| format!("{r:.1}"))
+            })
+            .collect();
+        let _ = writeln!(md, "| **improvement rounds** | {} |", rounds.join(" | "));
+    }
     let _ = writeln!(md);
 }
 

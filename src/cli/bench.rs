@@ -39,6 +39,10 @@ pub struct Args {
     /// Record the plans as the search found them, without the plan optimizer.
     #[arg(long)]
     no_optimize: bool,
+    /// After each solved run's first plan, keep looking for better plans for this many
+    /// seconds (the anytime improvement; 0: off). Not part of the run's time.
+    #[arg(long, value_name = "S", default_value_t = 0.0)]
+    improve: f64,
     /// Runs at once, one per thread. Default: the number of CPUs.
     #[arg(long)]
     jobs: Option<usize>,
@@ -145,6 +149,12 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             args.timeout
         );
     }
+    if !(args.improve.is_finite() && args.improve >= 0.0) {
+        anyhow::bail!(
+            "--improve must be zero or a positive number of seconds, got {}",
+            args.improve
+        );
+    }
     let methods = parse_methods(&args.methods)?;
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     let scene_paths = if args.scenes.is_empty() {
@@ -176,6 +186,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
         runs: args.runs,
         timeout: args.timeout,
         optimize: !args.no_optimize,
+        improve: args.improve,
         threads,
         seed: args.seed,
         shard,
