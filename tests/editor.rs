@@ -227,6 +227,80 @@ fn step_runs_one_iteration_and_the_tree_lists_the_searched_configurations() {
     assert_eq!(h.state().session.view_node, None);
 }
 
+/// Steps the harness until the search worker is idle (or panics after two minutes).
+fn until_idle(h: &mut Harness<'_, EditorApp>, what: &str) {
+    let end = Instant::now() + Duration::from_secs(120);
+    h.run_steps(2);
+    while h
+        .state()
+        .session
+        .stepper
+        .as_ref()
+        .is_none_or(|s| s.busy() || s.nodes.is_empty())
+    {
+        assert!(Instant::now() < end, "{what} did not finish");
+        std::thread::sleep(Duration::from_millis(10));
+        h.step();
+    }
+    h.run_steps(3);
+}
+
+#[test]
+fn a_solved_search_plays_the_optimized_or_raw_plan_and_improve_replaces_it_with_a_better_one() {
+    let dir = tmp_dir("improve");
+    let path = copy_puzzle("walled-goal.toml", &dir);
+    let mut h = editor(&path);
+    h.get_by_label("Run").click();
+    until_idle(&mut h, "the run");
+    let played = |h: &Harness<'_, EditorApp>| {
+        h.state()
+            .session
+            .playback
+            .as_ref()
+            .map(|p| p.plan.clone())
+            .expect("a plan is played back")
+    };
+    let (raw, optimized) = {
+        let s = h.state().session.stepper.as_ref().expect("a search");
+        let raw = s.raw_plan().expect("solved").clone();
+        (raw, s.optimized.as_ref().expect("optimized").plan.clone())
+    };
+    assert_eq!(played(&h), optimized, "the optimized plan is played back");
+    h.get_by_label("play back the raw plan").click();
+    h.run_steps(3);
+    assert_eq!(played(&h), raw, "the raw plan, once asked for");
+    h.get_by_label("play back the raw plan").click();
+    h.run_steps(3);
+    assert_eq!(played(&h), optimized);
+    // Improve, for a budget set in the panel's field (here directly).
+    h.state_mut().session.improve_budget = 4.0;
+    h.get_by_label("Improve").click();
+    until_idle(&mut h, "the improvement");
+    let s = h.state().session.stepper.as_ref().expect("a search");
+    let (best, rounds) = s.improved.clone().expect("the improvement reported");
+    assert!(rounds >= 1, "at least one round in 4 s");
+    let puzzle = h.state().edit.doc.puzzle().clone();
+    let q = subgoal::plan::validate(&puzzle, &best).expect("the best plan is valid");
+    let o = subgoal::optimize::Quality::of(&optimized);
+    assert!(q.carries <= o.carries && q.length <= o.length + 1e-9);
+    let improved_lines = s
+        .log
+        .iter()
+        .filter(|l| l.contains("improved in round"))
+        .count();
+    assert_eq!(
+        best != optimized,
+        improved_lines > 0,
+        "every improvement is logged"
+    );
+    assert_eq!(played(&h), best, "the best plan is played back");
+    assert!(
+        h.query_by_label_contains(&format!("after {rounds} rounds"))
+            .is_some(),
+        "the panel shows the improvement"
+    );
+}
+
 #[test]
 fn unsaved_changes_are_kept_until_the_user_discards_them() {
     let dir = tmp_dir("unsaved");

@@ -45,6 +45,8 @@ pub enum Action {
     Step,
     /// Iterations until the Run budget is used.
     Run,
+    /// Once solved: anytime improvement for the Improve budget.
+    Improve,
     Pause,
     /// A fresh search of the puzzle as it is now.
     Reset,
@@ -105,6 +107,7 @@ impl EditorApp {
             Action::Run => self.session.run(edit.doc.puzzle()),
             Action::Reset => self.session.reset(edit.doc.puzzle()),
             Action::Pause => self.session.pause(),
+            Action::Improve => self.session.improve(),
             Action::StopShowing => self.session.stop_showing(),
         }
     }

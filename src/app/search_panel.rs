@@ -151,7 +151,9 @@ fn search_controls(
         };
         ui.label(RichText::new(status).strong());
     }
-    plan_choice(app, ui);
+    if let Some(a) = plan_choice(app, ui) {
+        action = Some(a);
+    }
     ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut app.overlays.raw, "raw");
         ui.checkbox(&mut app.overlays.kept, "kept");
@@ -162,24 +164,47 @@ fn search_controls(
     action
 }
 
-/// Once solved: the optimized plan's quality, and the choice of the plan played back (the
-/// optimized one, or the search's own).
-fn plan_choice(app: &mut Session, ui: &mut egui::Ui) {
+/// Once solved: the optimized plan's quality, the anytime improvement (Improve for a budget,
+/// Pause, and its best plan's quality), and the choice of the plan played back (the best one,
+/// or the search's own).
+fn plan_choice(app: &mut Session, ui: &mut egui::Ui) -> Option<Action> {
+    let mut action = None;
     let Some(s) = &mut app.stepper else {
-        return;
+        return None;
     };
-    let Some(o) = s.optimized.as_deref() else {
-        return;
-    };
-    if s.raw_plan().is_none() {
-        return;
-    }
+    let o = s.optimized.as_deref()?;
+    s.raw_plan()?;
     ui.label(format!(
         "optimized: {} pick-places, {:.2} m (in {:.3} s)",
         o.optimized.carries,
         o.optimized.length,
         o.time.as_secs_f64()
     ));
+    ui.horizontal(|ui| {
+        if s.improving {
+            if ui.button("Pause").clicked() {
+                action = Some(Action::Pause);
+            }
+        } else if ui
+            .button("Improve")
+            .on_hover_text("keep looking for plans with fewer pick-places, then shorter")
+            .clicked()
+        {
+            action = Some(Action::Improve);
+        }
+        ui.add(
+            egui::DragValue::new(&mut app.improve_budget)
+                .range(0.0..=3600.0)
+                .suffix(" s"),
+        );
+    });
+    if let Some((p, rounds)) = &s.improved {
+        ui.label(format!(
+            "improved: {} pick-places, {:.2} m after {rounds} rounds",
+            p.carries(),
+            p.length()
+        ));
+    }
     if ui
         .checkbox(&mut s.show_raw, "play back the raw plan")
         .changed()
@@ -187,6 +212,7 @@ fn plan_choice(app: &mut Session, ui: &mut egui::Ui) {
     {
         app.playback = Some(super::playback::Playback::new(&s.puzzle, plan));
     }
+    action
 }
 
 fn tree(app: &mut Session, ui: &mut egui::Ui) {

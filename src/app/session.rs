@@ -35,6 +35,8 @@ pub struct Session {
     pub seed: u64,
     /// Search time one Run may use before it pauses, seconds.
     pub run_budget: f64,
+    /// Wall-clock seconds of anytime improvement per Improve.
+    pub improve_budget: f64,
     pub stepper: Option<Stepper>,
     /// The search configuration shown on the canvas.
     pub view_node: Option<usize>,
@@ -51,6 +53,7 @@ impl Session {
             config: Preset::RndFpr.config(),
             seed: 0,
             run_budget: 300.0,
+            improve_budget: 10.0,
             stepper: None,
             view_node: None,
             playback: None,
@@ -104,7 +107,15 @@ impl Session {
         }
     }
 
-    /// Pauses a running search.
+    /// Once solved: anytime improvement rounds for [`Session::improve_budget`] seconds.
+    pub fn improve(&mut self) {
+        let budget = std::time::Duration::from_secs_f64(self.improve_budget.max(0.0));
+        if let Some(s) = &mut self.stepper {
+            s.improve(budget);
+        }
+    }
+
+    /// Pauses a running search (or improvement).
     pub fn pause(&mut self) {
         if let Some(s) = &mut self.stepper {
             s.pause();

@@ -4,11 +4,14 @@
 //! The worker runs [`ForwardSearch::step`], one iteration at a time, and sends every
 //! iteration's events with the configurations it added; the UI never waits for it. When the
 //! search finds a plan, the worker runs the plan optimizer on it before it reports the
-//! solution, so that both the raw and the optimized plan can be shown.
+//! solution, so that both the raw and the optimized plan can be shown. Once solved, Improve
+//! runs the anytime improvement ([`crate::improve`]) on the worker, one round at a time, until
+//! its budget is used or Pause; each better plan replaces the one shown.
 
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
+use crate::improve::Improver;
 use crate::optimize::{Optimized, optimize_found};
 use crate::plan::Plan;
 use crate::puzzle::Puzzle;
@@ -25,6 +28,8 @@ enum Command {
     Step,
     /// Run for at most this much more search time, then pause.
     Run(Duration),
+    /// Once solved: improvement rounds for at most this long (wall-clock), then pause.
+    Improve(Duration),
     Pause,
 }
 
@@ -44,6 +49,9 @@ struct Update {
     acked: u64,
     /// The optimizer's result, with the update that reports the solution.
     optimized: Option<Box<Optimized>>,
+    /// The anytime improvement's best plan and rounds completed, once it has run.
+    improved: Option<(Plan, usize)>,
+    improving: bool,
 }
 
 /// One search, as the UI sees it.
@@ -68,6 +76,11 @@ pub struct Stepper {
     pub status: Status,
     /// The plan optimizer's result once the search is solved.
     pub optimized: Option<Box<Optimized>>,
+    /// The anytime improvement's best plan (validated) and the rounds it completed, once
+    /// Improve has run.
+    pub improved: Option<(Plan, usize)>,
+    /// Whether improvement rounds are running, as far as the UI knows.
+    pub improving: bool,
     /// Whether [`Stepper::plan`] is the search's raw plan rather than the optimized one.
     pub show_raw: bool,
     pub elapsed: Duration,
@@ -111,6 +124,8 @@ impl Stepper {
             counts: Counts::default(),
             status: Status::Running,
             optimized: None,
+            improved: None,
+            improving: false,
             show_raw: false,
             elapsed: Duration::ZERO,
             running: false,
@@ -134,23 +149,38 @@ impl Stepper {
         }
     }
 
+    /// Once solved: improvement rounds for at most `budget`, or until paused.
+    pub fn improve(&mut self, budget: Duration) {
+        if self.raw_plan().is_some() && self.tx.send(Command::Improve(budget)).is_ok() {
+            self.sent += 1;
+            self.improving = true;
+        }
+    }
+
     pub fn pause(&mut self) {
         if self.tx.send(Command::Pause).is_ok() {
             self.sent += 1;
         }
         self.running = false;
+        self.improving = false;
     }
 
-    /// Whether the worker is busy: running, or with commands not yet reported on.
+    /// Whether the worker is busy: running, improving, or with commands not yet reported on.
     pub fn busy(&self) -> bool {
-        self.status == Status::Running && (self.running || self.acked < self.sent)
+        (self.status == Status::Running && self.running) || self.improving || self.acked < self.sent
     }
 
-    /// The plan shown: the optimized plan, or the search's own with [`Stepper::show_raw`] (or
-    /// before the optimizer has reported). Both passed the validator.
+    /// The plan shown: the improvement's best, else the optimized plan, or the search's own
+    /// with [`Stepper::show_raw`] (or before the optimizer has reported). All passed the
+    /// validator.
     pub fn plan(&self) -> Option<&Plan> {
-        match &self.optimized {
-            Some(o) if !self.show_raw && self.raw_plan().is_some() => Some(&o.plan),
+        self.raw_plan()?;
+        if self.show_raw {
+            return self.raw_plan();
+        }
+        match (&self.improved, &self.optimized) {
+            (Some((p, _)), _) => Some(p),
+            (None, Some(o)) => Some(&o.plan),
             _ => self.raw_plan(),
         }
     }
@@ -206,11 +236,15 @@ impl Stepper {
         if u.optimized.is_some() {
             self.optimized = u.optimized;
         }
+        if u.improved.is_some() {
+            self.improved = u.improved;
+        }
         self.elapsed = u.elapsed;
         self.acked = u.acked;
         // An update sent before the worker saw the latest command says nothing of it.
         if self.acked == self.sent {
             self.running = u.running;
+            self.improving = u.improving;
         }
     }
 
@@ -234,64 +268,160 @@ impl Stepper {
 /// How long the worker's plan optimizer may take, at most.
 const OPTIMIZE_BUDGET: Duration = Duration::from_secs(60);
 
-fn worker(
-    mut search: ForwardSearch,
+/// The worker's side of one search: the search, what it has sent, and the run or improvement
+/// under way.
+struct Worker {
+    search: ForwardSearch,
     seed: u64,
-    rx: Receiver<Command>,
     tx: Sender<Update>,
     ctx: Option<egui::Context>,
-) {
-    let mut sent = 0;
-    let mut elapsed = Duration::ZERO;
-    let mut running = false;
-    // The search time at which the current Run pauses.
-    let mut until = Duration::MAX;
-    let mut acked = 0u64;
-    let report = |search: &ForwardSearch,
-                  sent: &mut usize,
-                  events: Vec<SearchEvent>,
-                  elapsed: Duration,
-                  running: bool,
-                  acked: u64,
-                  optimized: Option<Box<Optimized>>| {
-        let nodes = search.nodes();
+    /// Configurations sent so far.
+    sent: usize,
+    elapsed: Duration,
+    running: bool,
+    acked: u64,
+    /// The search time at which the current Run pauses.
+    until: Duration,
+    /// The optimizer's plan, the first plan of an improvement.
+    first: Option<Plan>,
+    improver: Option<Improver>,
+    /// When the current Improve ends; `None` when not improving.
+    improve_until: Option<Instant>,
+}
+
+impl Worker {
+    /// Sends an update; returns false once the UI is gone.
+    fn report(
+        &mut self,
+        events: Vec<SearchEvent>,
+        optimized: Option<Box<Optimized>>,
+        improved: bool,
+    ) -> bool {
+        let nodes = self.search.nodes();
+        let improving = self.improve_until.is_some();
         let u = Update {
             optimized,
-            new_nodes: nodes[*sent..].to_vec(),
+            improved: if improved {
+                self.improver
+                    .as_ref()
+                    .map(|i| (i.best().clone(), i.rounds()))
+            } else {
+                None
+            },
+            improving,
+            new_nodes: nodes[self.sent..].to_vec(),
             visits: nodes.iter().map(|n| n.visits).collect(),
             events,
-            counts: search.counts(),
-            status: search.status().clone(),
-            elapsed,
-            running,
-            acked,
+            counts: self.search.counts(),
+            status: self.search.status().clone(),
+            elapsed: self.elapsed,
+            running: self.running,
+            acked: self.acked,
         };
-        *sent = nodes.len();
-        let ok = tx.send(u).is_ok();
-        if let Some(c) = &ctx {
+        self.sent = nodes.len();
+        let ok = self.tx.send(u).is_ok();
+        if let Some(c) = &self.ctx {
             // While running, at most REPAINT_EVERY: drawing every iteration would take CPU
             // from the search for frames nobody can see.
-            if running {
+            if self.running || improving {
                 c.request_repaint_after(REPAINT_EVERY);
             } else {
                 c.request_repaint();
             }
         }
         ok
+    }
+
+    /// Takes in a command; returns whether the search should step now.
+    fn command(&mut self, cmd: Command) -> bool {
+        self.acked += 1;
+        match cmd {
+            Command::Step => true,
+            Command::Run(budget) => {
+                self.running = true;
+                self.until = self.elapsed.saturating_add(budget);
+                true
+            }
+            Command::Improve(budget) => {
+                if let Status::Solved(raw) = self.search.status() {
+                    let first = self.first.clone().unwrap_or_else(|| raw.clone());
+                    let (puzzle, cfg) = (self.search.puzzle().clone(), self.search.config());
+                    self.improver.get_or_insert_with(|| {
+                        Improver::new(puzzle, cfg.clone(), self.seed, first)
+                    });
+                    self.improve_until = Some(Instant::now() + budget);
+                }
+                false
+            }
+            Command::Pause => {
+                self.running = false;
+                self.improve_until = None;
+                false
+            }
+        }
+    }
+
+    /// One iteration of Alg. 1, then the optimizer if it solved the puzzle; returns false once
+    /// the UI is gone.
+    fn step(&mut self) -> bool {
+        let t0 = Instant::now();
+        let events = self.search.step();
+        self.elapsed += t0.elapsed();
+        if *self.search.status() != Status::Running || self.elapsed >= self.until {
+            self.running = false;
+        }
+        let optimized = match self.search.status() {
+            Status::Solved(plan) => {
+                let budget = Instant::now() + OPTIMIZE_BUDGET;
+                let o = optimize_found(&self.search, plan, self.seed, Some(budget));
+                self.first = Some(o.plan.clone());
+                Some(Box::new(o))
+            }
+            _ => None,
+        };
+        self.report(events, optimized, false)
+    }
+
+    /// One improvement round; returns false once the UI is gone.
+    fn improve(&mut self) -> bool {
+        let (Some(imp), Some(until)) = (&mut self.improver, self.improve_until) else {
+            return true;
+        };
+        let events = imp.step(Some(until));
+        if Instant::now() >= until {
+            self.improve_until = None;
+        }
+        self.report(events, None, true)
+    }
+}
+
+fn worker(
+    search: ForwardSearch,
+    seed: u64,
+    rx: Receiver<Command>,
+    tx: Sender<Update>,
+    ctx: Option<egui::Context>,
+) {
+    let mut w = Worker {
+        search,
+        seed,
+        tx,
+        ctx,
+        sent: 0,
+        elapsed: Duration::ZERO,
+        running: false,
+        acked: 0,
+        until: Duration::MAX,
+        first: None,
+        improver: None,
+        improve_until: None,
     };
-    if !report(
-        &search,
-        &mut sent,
-        Vec::new(),
-        elapsed,
-        running,
-        acked,
-        None,
-    ) {
+    if !w.report(Vec::new(), None, false) {
         return;
     }
     loop {
-        let cmd = if running {
+        let busy = w.running || w.improve_until.is_some();
+        let cmd = if busy {
             match rx.try_recv() {
                 Ok(c) => Some(c),
                 Err(TryRecvError::Empty) => None,
@@ -303,53 +433,21 @@ fn worker(
                 Err(_) => return,
             }
         };
-        let mut step = running;
-        if cmd.is_some() {
-            acked += 1;
-        }
-        match cmd {
-            Some(Command::Step) => step = true,
-            Some(Command::Run(budget)) => {
-                running = true;
-                step = true;
-                until = elapsed.saturating_add(budget);
-            }
-            Some(Command::Pause) => {
-                running = false;
-                step = false;
-            }
-            None => {}
-        }
-        if step && *search.status() == Status::Running {
-            let t0 = Instant::now();
-            let events = search.step();
-            elapsed += t0.elapsed();
-            if *search.status() != Status::Running || elapsed >= until {
-                running = false;
-            }
-            let optimized = match search.status() {
-                Status::Solved(plan) => {
-                    let budget = Instant::now() + OPTIMIZE_BUDGET;
-                    Some(Box::new(optimize_found(&search, plan, seed, Some(budget))))
-                }
-                _ => None,
-            };
-            if !report(
-                &search, &mut sent, events, elapsed, running, acked, optimized,
-            ) {
-                return;
-            }
-        } else if cmd.is_some()
-            && !report(
-                &search,
-                &mut sent,
-                Vec::new(),
-                elapsed,
-                running,
-                acked,
-                None,
-            )
-        {
+        let had_cmd = cmd.is_some();
+        let step = match cmd {
+            Some(c) => w.command(c),
+            None => w.running,
+        };
+        let ok = if step && *w.search.status() == Status::Running {
+            w.step()
+        } else if w.improve_until.is_some() {
+            w.improve()
+        } else if had_cmd {
+            w.report(Vec::new(), None, false)
+        } else {
+            true
+        };
+        if !ok {
             return;
         }
     }
