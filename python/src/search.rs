@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList};
 
 use subgoal::motion::Planner;
 use subgoal::search::{ImproveSource, Method, SearchConfig, SearchEvent, Status};
@@ -97,6 +97,13 @@ pub struct SolveResult {
     /// Seconds the plan optimizer took (0 when it did not run).
     #[pyo3(get)]
     optimize_time: f64,
+    /// The anytime improvement's better plans, in order, as `Improved` event dicts (empty when
+    /// `improve=0` or nothing better was found); `plan` is the last one's.
+    #[pyo3(get)]
+    improvements: Py<PyList>,
+    /// Improvement rounds completed.
+    #[pyo3(get)]
+    improve_rounds: usize,
     /// The search's counts: iterations, subproblems, solved_subproblems, solves,
     /// configurations, motion_queries, subgoal_time (seconds).
     #[pyo3(get)]
@@ -127,9 +134,11 @@ impl SolveResult {
 /// Plans `puzzle` with the forward subproblem search (or `method="mbts"`, the baseline alone)
 /// and returns a `SolveResult`. The same seed gives the same plan as `subgoal solve --seed`.
 /// `timeout` is in seconds; `demos` is a demonstration file of Hum subgoals; `rerun` a path to
-/// record the search and its plan to, as `subgoal solve --rerun` does.
+/// record the search and its plan to, as `subgoal solve --rerun` does. `improve` seconds of
+/// anytime improvement follow the first plan, at most `improve_rounds` rounds, as
+/// `subgoal solve --improve --improve-rounds` do.
 #[pyfunction]
-#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "lattice", demos = None, rerun = None, optimize = true))]
+#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "lattice", demos = None, rerun = None, optimize = true, improve = 0.0, improve_rounds = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     py: Python<'_>,
@@ -144,10 +153,17 @@ pub fn solve(
     demos: Option<PathBuf>,
     rerun: Option<PathBuf>,
     optimize: bool,
+    improve: f64,
+    improve_rounds: Option<usize>,
 ) -> PyResult<SolveResult> {
     if !(timeout.is_finite() && timeout > 0.0) {
         return Err(PyValueError::new_err(format!(
             "timeout must be a positive number of seconds, got {timeout}"
+        )));
+    }
+    if !(improve.is_finite() && improve >= 0.0) {
+        return Err(PyValueError::new_err(format!(
+            "improve must be zero or a positive number of seconds, got {improve}"
         )));
     }
     let cfg = config(method, filter, prio, reject, planner)?;
@@ -200,6 +216,38 @@ pub fn solve(
         raw_plan = Some(Plan { inner: raw.clone() });
         status = Status::Solved(o.plan);
     }
+    let improvements = PyList::empty(py);
+    let mut rounds = 0;
+    if let Status::Solved(first) = &status
+        && improve > 0.0
+        && interrupted.is_none()
+    {
+        // Round by round, so that Ctrl-C is seen between rounds.
+        let names: Vec<String> = p.objects.iter().map(|o| o.name.clone()).collect();
+        let until = Instant::now() + Duration::from_secs_f64(improve);
+        let mut imp = subgoal::improve::Improver::new(
+            p.clone(),
+            search.config().clone(),
+            seed,
+            first.clone(),
+        );
+        while Instant::now() < until && improve_rounds.is_none_or(|m| imp.rounds() < m) {
+            let events = py.detach(|| imp.step(Some(until)));
+            for e in &events {
+                if let Some(r) = rec.as_mut() {
+                    r.on_event(e, search.nodes())
+                        .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+                }
+                improvements.append(event_dict(py, e, &names)?)?;
+            }
+            if let Err(e) = py.check_signals() {
+                interrupted = Some(e);
+                break;
+            }
+        }
+        rounds = imp.rounds();
+        status = Status::Solved(imp.best().clone());
+    }
     if let Some(r) = rec.as_mut() {
         r.finish(search.nodes(), &status)
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
@@ -227,6 +275,8 @@ pub fn solve(
         raw_plan: raw_plan.or_else(|| plan.clone()),
         plan,
         optimize_time,
+        improvements: improvements.unbind(),
+        improve_rounds: rounds,
         counts: counts(py, &search)?.unbind(),
         time: search_time,
         seed,

@@ -138,6 +138,27 @@ def test_stepping_the_search_gives_its_events_and_the_plan_solve_gives():
     assert s.step() == []
 
 
+def test_solve_improve_gives_the_cli_plan_and_reports_each_better_plan(tmp_path):
+    f = ROOT / "puzzles" / "walled-goal.toml"
+    p = subgoal.load(f)
+    r = subgoal.solve(p, seed=2, improve=600.0, improve_rounds=3)
+    assert r.solved and r.improve_rounds == 3
+    assert r.plan.to_json() == cli_plan(f, 2, tmp_path, "--improve", "600", "--improve-rounds", "3")
+    first = subgoal.solve(p, seed=2).plan
+    previous = (first.carries, first.length)
+    for e in r.improvements:
+        assert e["kind"] == "Improved" and "improved in round" in e["text"]
+        assert (e["carries"], e["length"]) < previous
+        subgoal.validate(p, e["plan"])
+        previous = (e["carries"], e["length"])
+    if r.improvements:
+        assert r.improvements[-1]["plan"].to_json() == r.plan.to_json()
+    else:
+        assert r.plan.to_json() == first.to_json()
+    with pytest.raises(ValueError, match="improve"):
+        subgoal.solve(p, improve=-1.0)
+
+
 def test_solve_optimizes_its_plan_like_the_cli_and_optimize_never_makes_it_worse(tmp_path):
     p = subgoal.load(ROOT / "puzzles" / "z-corridor.toml")
     f = ROOT / "puzzles" / "z-corridor.toml"
