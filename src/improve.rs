@@ -5,11 +5,12 @@
 //! plan's skeleton: a plan that carries the goal object around a ring the long way stays long.
 //! The [`Improver`] runs rounds after it, each looking elsewhere:
 //!
-//! - every third round (the first included), while the best plan has more than one pick-place,
-//!   the skeleton search of the baseline ([`crate::lgp`]) from x0, bounded to skeletons of fewer
+//! - round 1, then rounds 3, 6, 12, ... rounds apart (the gap doubling after each that finds
+//!   nothing better, back to 3 after a plan with fewer pick-places), while the best plan has more
+//!   than one pick-place: the skeleton search of the baseline ([`crate::lgp`]) from x0, bounded to skeletons of fewer
 //!   pick-places than the best plan's (at most [`SKELETON_DEPTH`]) over the objects the best plan
 //!   moves: a plan it finds has fewer;
-//! - the other rounds, Alg. 1 again from x0 with the same settings and a seed of the round's own
+//! - the other rounds: Alg. 1 again from x0 with the same settings and a seed of the round's own
 //!   (a random restart: the first plan of a randomised search is one sample of many).
 //!
 //! Every plan a round finds is optimized and validated, and taken if it improves on the best
@@ -38,6 +39,8 @@ use crate::task::Task;
 /// Longest skeleton a bounded skeleton round tries, in pick-places: the skeletons grow as the
 /// number of objects to this power, and longer ones are found faster by a restart.
 pub const SKELETON_DEPTH: usize = 4;
+/// Rounds between bounded skeleton rounds at first (and after each plan with fewer pick-places).
+pub const SKELETON_GAP: usize = 3;
 /// Random keyframe restarts per skeleton in a bounded skeleton round.
 pub const SKELETON_ATTEMPTS: usize = 4;
 
@@ -54,6 +57,9 @@ pub struct Improver {
     quality: Quality,
     rounds: usize,
     improvements: usize,
+    /// The round of the next bounded skeleton round, and the gap after it if it fails.
+    next_skeleton: usize,
+    skeleton_gap: usize,
 }
 
 /// What one round produced: a validated, optimized plan and where it came from.
@@ -76,6 +82,8 @@ impl Improver {
             quality,
             rounds: 0,
             improvements: 0,
+            next_skeleton: 1,
+            skeleton_gap: SKELETON_GAP,
         }
     }
 
@@ -107,7 +115,22 @@ impl Improver {
     /// Whether round `r` is a bounded skeleton round, and its bound.
     fn skeleton_bound(&self, r: usize) -> Option<usize> {
         let depth = self.quality.carries.saturating_sub(1).min(SKELETON_DEPTH);
-        (r % 3 == 1 && depth >= 1).then_some(depth)
+        (r == self.next_skeleton && depth >= 1).then_some(depth)
+    }
+
+    /// After round `r`: when the next bounded skeleton round comes. A skeleton round that
+    /// found nothing better doubles the gap (the same bound rarely succeeds later); fewer
+    /// pick-places (a new bound) bring the next one at once.
+    fn schedule(&mut self, r: usize, skeleton: bool, fewer: bool) {
+        if fewer {
+            self.skeleton_gap = SKELETON_GAP;
+            self.next_skeleton = r + 1;
+        } else if skeleton {
+            self.skeleton_gap *= 2;
+            self.next_skeleton = r + self.skeleton_gap;
+        } else if self.next_skeleton <= r {
+            self.next_skeleton = r + 1;
+        }
     }
 
     /// Runs one round; returns its events (an [`SearchEvent::Improved`] if it found a better
@@ -115,7 +138,8 @@ impl Improver {
     pub fn step(&mut self, deadline: Option<Instant>) -> Vec<SearchEvent> {
         let r = self.rounds + 1;
         let seed = self.round_seed(r);
-        let found = match self.skeleton_bound(r) {
+        let bound = self.skeleton_bound(r);
+        let found = match bound {
             Some(max_depth) => self.skeleton_round(max_depth, seed, deadline),
             None => self.restart_round(seed, deadline),
         };
@@ -123,10 +147,14 @@ impl Improver {
             return Vec::new();
         };
         self.rounds = r;
-        let Some(found) = found else {
-            return Vec::new();
-        };
-        let Ok(summary) = validate(&self.puzzle, &found.plan) else {
+        let summary = found
+            .as_ref()
+            .and_then(|f| validate(&self.puzzle, &f.plan).ok());
+        let fewer = summary
+            .as_ref()
+            .is_some_and(|s| s.carries < self.quality.carries);
+        self.schedule(r, bound.is_some(), fewer);
+        let (Some(found), Some(summary)) = (found, summary) else {
             return Vec::new();
         };
         let q = Quality {
