@@ -272,3 +272,47 @@ fn ctrl_c_stops_the_search_and_still_finishes_the_recording() {
         "{got:?}"
     );
 }
+
+#[test]
+fn improvements_after_the_search_are_in_the_event_log_and_the_best_plan_is_animated() {
+    let out = tmp("improved.rrd");
+    let p = puzzle::load(&own("walled-goal.toml")).unwrap().puzzle;
+    let cfg = Preset::RndFpr.config();
+    let mut rec = Recorder::create(&out, &p, Some(cfg.method)).unwrap();
+    let mut search = ForwardSearch::new(p.clone(), cfg.clone(), 0);
+    let status = search.run(None, |_| {}).clone();
+    let Status::Solved(first) = status else {
+        panic!("walled-goal is solved: {status:?}")
+    };
+    let mut imp = subgoal::improve::Improver::new(p.clone(), cfg, 0, first);
+    let mut lines = Vec::new();
+    imp.run(
+        None,
+        Some(6),
+        || false,
+        |e| {
+            lines.push(e.describe(&[]));
+            rec.on_event(e, search.nodes()).unwrap();
+        },
+    );
+    assert!(
+        !lines.is_empty(),
+        "walled-goal at seed 0 improves within 6 rounds"
+    );
+    rec.finish(search.nodes(), &Status::Solved(imp.best().clone()))
+        .unwrap();
+    let (chunks, _) = read(&out);
+    let logged: Vec<String> = chunks
+        .iter()
+        .filter(|c| c.entity_path().to_string() == "/log")
+        .flat_map(|c| {
+            c.iter_component::<rerun::components::Text>(rerun::TextLog::descriptor_text().component)
+                .flat_map(|s| s.iter().map(|t| t.as_str().to_string()).collect::<Vec<_>>())
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    for l in &lines {
+        assert!(logged.contains(l), "{l} is in the log: {logged:?}");
+    }
+    assert!(paths(&chunks).contains("/plan/agent"));
+}
