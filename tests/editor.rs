@@ -167,20 +167,7 @@ fn step_runs_one_iteration_and_the_tree_lists_the_searched_configurations() {
     let path = copy_puzzle("four-blocks.toml", &dir);
     let mut h = editor(&path);
     h.get_by_label("Step").click();
-    h.run_steps(2);
-    let end = Instant::now() + Duration::from_secs(120);
-    while h
-        .state()
-        .session
-        .stepper
-        .as_ref()
-        .is_none_or(|s| s.busy() || s.nodes.is_empty())
-    {
-        assert!(Instant::now() < end, "the step did not finish");
-        std::thread::sleep(Duration::from_millis(10));
-        h.step();
-    }
-    h.run_steps(3);
+    until_idle(&mut h, "the step");
     let app = h.state();
     let s = app.session.stepper.as_ref().expect("a search");
     assert_eq!(s.counts.iterations, 1, "one iteration of Alg. 1");
