@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use plotters::coord::Shift;
+use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
 
 use super::runs::RunRecord;
@@ -50,6 +50,20 @@ pub(super) type DrawResult<DB> =
     Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
 
 const SIZE: (u32, u32) = (900, 560);
+
+/// Draws a chart's legend (its series' labels, on a light box) and presents the drawing.
+pub(super) fn legend_and_present<'a, DB: DrawingBackend, CT: CoordTranslate>(
+    mut chart: ChartContext<'a, DB, CT>,
+    root: &'a DrawingArea<DB, Shift>,
+) -> DrawResult<DB> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()?;
+    root.present()
+}
 
 /// Writes `stem.svg` and `stem.png` with the same drawing.
 pub(super) fn both(
@@ -277,13 +291,7 @@ fn draw_scaling<DB: DrawingBackend>(
                 PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
             });
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()?;
-    root.present()
+    legend_and_present(chart, &root)
 }
 
 /// The time of solved runs against the number of obstacles, per method (`stem`.svg, .png).

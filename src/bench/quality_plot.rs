@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::plots::{DrawResult, both};
+use super::plots::{DrawResult, both, legend_and_present};
 use super::runs::RunRecord;
 use super::summary::mean_std;
 
@@ -99,13 +99,7 @@ fn draw<DB: DrawingBackend>(
             .label(m.clone())
             .legend(move |(x, y)| Circle::new((x + 10, y), 5, color.filled()));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()?;
-    root.present()
+    legend_and_present(chart, &root)
 }
 
 /// The raw and optimized mean path length per scene and method (`stem`.svg, .png).

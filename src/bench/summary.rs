@@ -106,6 +106,14 @@ pub fn cells(records: &[RunRecord]) -> BTreeMap<(String, String), CellStats> {
         .map(|(k, mut rs)| {
             rs.sort_by_key(|r| r.run);
             let solved: Vec<&&RunRecord> = rs.iter().filter(|r| r.solved).collect();
+            // A count of every solved run that has one, as f64 for the statistics.
+            let counts = |f: fn(&RunRecord) -> Option<usize>| -> Vec<f64> {
+                solved
+                    .iter()
+                    .filter_map(|r| f(r))
+                    .map(|c| c as f64)
+                    .collect()
+            };
             let stats = CellStats {
                 scene: k.0.clone(),
                 method: k.1.clone(),
@@ -116,24 +124,12 @@ pub fn cells(records: &[RunRecord]) -> BTreeMap<(String, String), CellStats> {
                     .iter()
                     .map(|r| (r.time - r.subgoal_time).max(0.0))
                     .collect(),
-                carries: solved
-                    .iter()
-                    .filter_map(|r| r.carries)
-                    .map(|c| c as f64)
-                    .collect(),
-                carries_raw: solved
-                    .iter()
-                    .filter_map(|r| r.carries_raw)
-                    .map(|c| c as f64)
-                    .collect(),
+                carries: counts(|r| r.carries),
+                carries_raw: counts(|r| r.carries_raw),
                 lengths: solved.iter().filter_map(|r| r.length).collect(),
                 lengths_raw: solved.iter().filter_map(|r| r.length_raw).collect(),
                 optimize_times: solved.iter().map(|r| r.optimize_time).collect(),
-                carries_optimized: solved
-                    .iter()
-                    .filter_map(|r| r.carries_optimized)
-                    .map(|c| c as f64)
-                    .collect(),
+                carries_optimized: counts(|r| r.carries_optimized),
                 lengths_optimized: solved.iter().filter_map(|r| r.length_optimized).collect(),
                 improve_rounds: solved
                     .iter()

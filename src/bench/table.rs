@@ -313,29 +313,25 @@ fn quality_section(
         })
         .collect();
     let _ = writeln!(md, "| **sum of means** | {} |", sums.join(" | "));
-    let times: Vec<String> = methods
-        .iter()
-        .map(|m| {
-            let all: Vec<f64> = cells_of(m)
-                .iter()
-                .flat_map(|c| c.optimize_times.clone())
-                .collect();
-            mean(&all).map_or_else(|| "-".into(), |t| format!("{} s", secs(t)))
-        })
-        .collect();
-    let _ = writeln!(md, "| **optimizer time** | {} |", times.join(" | "));
-    if improved {
-        let rounds: Vec<String> = methods
+    // Per method: the mean of one per-run value over all its cells, formatted, or "-".
+    let pooled = |values: fn(&CellStats) -> &Vec<f64>, show: &dyn Fn(f64) -> String| {
+        let row: Vec<String> = methods
             .iter()
             .map(|m| {
                 let all: Vec<f64> = cells_of(m)
                     .iter()
-                    .flat_map(|c| c.improve_rounds.clone())
+                    .flat_map(|c| values(c).iter().copied())
                     .collect();
-                mean(&all).map_or_else(|| "-".into(), |r| format!("{r:.1}"))
+                mean(&all).map_or_else(|| "-".into(), show)
             })
             .collect();
-        let _ = writeln!(md, "| **improvement rounds** | {} |", rounds.join(" | "));
+        row.join(" | ")
+    };
+    let times = pooled(|c| &c.optimize_times, &|t| format!("{} s", secs(t)));
+    let _ = writeln!(md, "| **optimizer time** | {times} |");
+    if improved {
+        let rounds = pooled(|c| &c.improve_rounds, &|r| format!("{r:.1}"));
+        let _ = writeln!(md, "| **improvement rounds** | {rounds} |");
     }
     let _ = writeln!(md);
 }
