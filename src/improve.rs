@@ -213,7 +213,7 @@ impl Improver {
                 plan: self.optimized(&plan, seed, deadline)?,
                 source: ImproveSource::Restart { seed },
             })),
-            Status::Exhausted => Ok(None),
+            Status::Exhausted | Status::Capped => Ok(None),
             Status::Running => Err(()),
         }
     }

@@ -29,6 +29,7 @@ pub mod geometry;
 pub mod improve;
 pub mod keyframes;
 pub mod lgp;
+pub mod limits;
 pub mod motion;
 pub mod optimize;
 pub mod palette;

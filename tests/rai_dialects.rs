@@ -141,8 +141,8 @@ fn import_text(text: &str, opts: &ImportOptions) -> Result<Imported, LoadError> 
 const SMALL: &str = "Include: <arena-base.g>\nDelete: pillar\n\
 egoJoint (world) { Q:[0 0 .1] }\n\
 ego (egoJoint) { shape:ssCylinder, size:[.2 .15 .02], joint:transXY, limits:LIMITS, Q:[0 0.5 0], contact:1 }\n\
-goal (world) { shape:ssBox, Q:[1.2 0.5 0], size:[.3 .3 .1 .005], contact:0, logical:{ table } }\n\
-obj (world) { shape:ssBox, Q:[0.6 -0.8 .15], size:[.2 .2 .2 .02], logical:{ object }, contact:1 }\n";
+goal (world) { shape:ssBox, Q:[-0.3 0.6 0], size:[.3 .3 .1 .005], contact:0, logical:{ table } }\n\
+obj (world) { shape:ssBox, Q:[-0.2 0.25 .15], size:[.2 .2 .2 .02], logical:{ object }, contact:1 }\n";
 
 #[test]
 fn ambiguous_limits_warn_and_follow_the_override() {
@@ -189,7 +189,7 @@ fn bad_constructs_are_refused_with_file_line_and_field() {
     let cases: [(&str, String, usize, &str); 5] = [
         (
             "unknown transformation op",
-            ok.replace("Q:[1.2 0.5 0]", "Q:\"t(1.2 0.5 0) x(1)\""),
+            ok.replace("Q:[-0.3 0.6 0]", "Q:\"t(-0.3 0.6 0) x(1)\""),
             5,
             "'x(..)'",
         ),

@@ -59,6 +59,7 @@ fn status_name(s: &Status) -> &'static str {
     match s {
         Status::Solved(_) => "solved",
         Status::Exhausted => "exhausted",
+        Status::Capped => "capped",
         Status::Running => "running",
     }
 }
@@ -85,7 +86,8 @@ pub struct SolveResult {
     /// True when a plan was found (it passed the validator).
     #[pyo3(get)]
     solved: bool,
-    /// `"solved"`, `"exhausted"` (no configuration left) or `"timeout"`.
+    /// `"solved"`, `"exhausted"` (no configuration left), `"capped"` (stopped at
+    /// `max_configurations`) or `"timeout"`.
     #[pyo3(get)]
     status: &'static str,
     /// The plan (optimized unless `optimize=False`), or None.
@@ -136,9 +138,10 @@ impl SolveResult {
 /// `timeout` is in seconds; `demos` is a demonstration file of Hum subgoals; `rerun` a path to
 /// record the search and its plan to, as `subgoal solve --rerun` does. `improve` seconds of
 /// anytime improvement follow the first plan, at most `improve_rounds` rounds, as
-/// `subgoal solve --improve --improve-rounds` do.
+/// `subgoal solve --improve --improve-rounds` do. The search stops unsolved, status
+/// `"capped"`, once it holds `max_configurations` configurations (`--max-configurations`).
 #[pyfunction]
-#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "lattice", demos = None, rerun = None, optimize = true, improve = 0.0, improve_rounds = None))]
+#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "lattice", demos = None, rerun = None, optimize = true, improve = 0.0, improve_rounds = None, max_configurations = subgoal::limits::DEFAULT_MAX_CONFIGURATIONS))]
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     py: Python<'_>,
@@ -155,7 +158,13 @@ pub fn solve(
     optimize: bool,
     improve: f64,
     improve_rounds: Option<usize>,
+    max_configurations: usize,
 ) -> PyResult<SolveResult> {
+    if max_configurations == 0 {
+        return Err(PyValueError::new_err(
+            "max_configurations must be at least 1 (x0 itself)",
+        ));
+    }
     if !(timeout.is_finite() && timeout > 0.0) {
         return Err(PyValueError::new_err(format!(
             "timeout must be a positive number of seconds, got {timeout}"
@@ -166,7 +175,8 @@ pub fn solve(
             "improve must be zero or a positive number of seconds, got {improve}"
         )));
     }
-    let cfg = config(method, filter, prio, reject, planner)?;
+    let mut cfg = config(method, filter, prio, reject, planner)?;
+    cfg.max_configurations = max_configurations;
     let p = with_demos(puzzle, demos)?;
     let t0 = Instant::now();
     let deadline = t0 + Duration::from_secs_f64(timeout);
@@ -382,7 +392,7 @@ impl ForwardSearch {
             .collect()
     }
 
-    /// `"running"`, `"solved"` or `"exhausted"`.
+    /// `"running"`, `"solved"`, `"exhausted"` or `"capped"`.
     #[getter]
     fn status(&self) -> &'static str {
         status_name(self.inner.status())
@@ -488,6 +498,10 @@ fn event_dict<'py>(
             "InvalidPlan"
         }
         SearchEvent::Exhausted => "Exhausted",
+        SearchEvent::Capped { configurations } => {
+            d.set_item("configurations", configurations)?;
+            "Capped"
+        }
         SearchEvent::Improved(i) => {
             d.set_item("round", i.round)?;
             d.set_item("carries", i.carries)?;

@@ -223,6 +223,14 @@ def test_bad_input_raises_with_the_file_line_and_field(tmp_path):
         subgoal.record(p, "not a plan", tmp_path / "x.rrd")
 
 
+def test_a_search_stops_at_its_cap_of_configurations():
+    p = subgoal.load(ROOT / "puzzles" / "maze-hard.toml")
+    r = subgoal.solve(p, max_configurations=7, timeout=60)
+    assert r.status == "capped" and not r.solved and r.plan is None
+    with pytest.raises(ValueError, match="max_configurations"):
+        subgoal.solve(p, max_configurations=0)
+
+
 def test_ctrl_c_interrupts_a_running_search():
     # Rnd+R (no filter, no prioritisation) runs for many seconds on maze-hard: far longer than
     # the half second before the signal.

@@ -148,6 +148,10 @@ fn search_controls(
                 p.length()
             ),
             Status::Exhausted => "exhausted: no plan".to_string(),
+            Status::Capped => format!(
+                "stopped at the cap of {} configurations: no plan",
+                s.nodes.len()
+            ),
         };
         ui.label(RichText::new(status).strong());
     }

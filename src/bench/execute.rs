@@ -116,6 +116,7 @@ pub fn run_job(
             "solved"
         }
         Status::Exhausted => "exhausted",
+        Status::Capped => "capped",
         Status::Running => "timeout",
     };
     let solved = quality.is_some();

@@ -57,6 +57,10 @@ pub struct Args {
     /// machine's speed (the improvement's budget still applies).
     #[arg(long, value_name = "N")]
     improve_rounds: Option<usize>,
+    /// The most configurations the search may keep; reaching it stops the search unsolved
+    /// ("stopped at the cap"). Bounds its memory (docs/limits.md).
+    #[arg(long, value_name = "N", default_value_t = subgoal::limits::DEFAULT_MAX_CONFIGURATIONS)]
+    max_configurations: usize,
     /// Print every event of the search as it happens.
     #[arg(short, long)]
     verbose: bool,
@@ -71,13 +75,15 @@ pub struct Args {
 
 /// The search configuration the flags describe.
 fn config(args: &Args) -> SearchConfig {
-    SearchConfig::with_switches(
+    let mut cfg = SearchConfig::with_switches(
         args.method,
         !args.no_filter,
         !args.no_prio,
         !args.no_reject,
         args.planner,
-    )
+    );
+    cfg.max_configurations = args.max_configurations;
+    cfg
 }
 
 fn describe(plan: &Plan) -> Vec<String> {
@@ -113,6 +119,9 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let mut p = loaded.puzzle;
     if let Some(d) = &args.demos {
         subgoal::puzzle::Demos::load(d)?.apply(&mut p, d)?;
+    }
+    if args.max_configurations == 0 {
+        anyhow::bail!("--max-configurations must be at least 1 (x0 itself)");
     }
     if !(args.improve.is_finite() && args.improve >= 0.0) {
         anyhow::bail!(
@@ -252,6 +261,16 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             println!(
                 "not solved: {} with {name} (seed {}) exhausted its configurations",
                 p.name, args.seed
+            );
+            println!("{counts}");
+            Ok(1)
+        }
+        Status::Capped => {
+            println!(
+                "not solved: {} with {name} (seed {}) stopped at the cap of {} configurations (--max-configurations)",
+                p.name,
+                args.seed,
+                search.nodes().len()
             );
             println!("{counts}");
             Ok(1)

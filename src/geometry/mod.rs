@@ -9,7 +9,7 @@ mod shape;
 mod sweep;
 mod world;
 
-pub use rounded_box::RoundedBox;
+pub use rounded_box::{RoundedBox, rotated_aabb};
 pub use shape::{Convex, SignedDistance};
 pub use sweep::{LOCATE, SweepMinimum, part_minimum};
 pub use world::{Clearance, Grasp, Mover, Obstacle, World};

@@ -28,4 +28,24 @@ impl RoundedBox {
             angle: 0.0,
         }
     }
+
+    /// The axis-aligned box that bounds it: `[x_min, x_max, y_min, y_max]`, meters (the
+    /// rotated rectangle's corners, ignoring the rounding).
+    pub fn aabb(&self) -> [f64; 4] {
+        rotated_aabb(self.center, self.size, self.angle)
+    }
+}
+
+/// The axis-aligned bounds `[x_min, x_max, y_min, y_max]` of a `size` rectangle centred at
+/// `center` and turned by `angle` radians.
+pub fn rotated_aabb(center: [f64; 2], size: [f64; 2], angle: f64) -> [f64; 4] {
+    let (s, c) = angle.sin_cos();
+    let rx = (c.abs() * size[0] + s.abs() * size[1]) / 2.0;
+    let ry = (s.abs() * size[0] + c.abs() * size[1]) / 2.0;
+    [
+        center[0] - rx,
+        center[0] + rx,
+        center[1] - ry,
+        center[1] + ry,
+    ]
 }

@@ -10,6 +10,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use crate::limits::MAX_PLAN_POINTS;
 use crate::puzzle::LoadError;
 
 /// The plan file format version this build reads and writes.
@@ -106,6 +107,18 @@ impl Plan {
             field: None,
             message: e.to_string(),
         })?;
+        let points: usize = plan.segments.iter().map(|s| s.path().len()).sum();
+        if points > MAX_PLAN_POINTS {
+            return Err(LoadError {
+                path: path.to_path_buf(),
+                line: None,
+                column: None,
+                field: Some("segments".into()),
+                message: format!(
+                    "{points} points in all, more than the {MAX_PLAN_POINTS} a plan may have"
+                ),
+            });
+        }
         if plan.format != PLAN_FORMAT_VERSION {
             return Err(LoadError {
                 path: path.to_path_buf(),
@@ -123,8 +136,8 @@ impl Plan {
 
     /// Reads a plan file.
     pub fn load(path: &Path) -> Result<Plan, LoadError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| LoadError::file(path, format!("cannot read: {e}")))?;
+        let text = crate::fsutil::read_text_limited(path, crate::limits::MAX_PLAN_BYTES)
+            .map_err(|m| LoadError::file(path, m))?;
         Self::from_json_str(&text, path)
     }
 

@@ -16,6 +16,7 @@ use serde::Deserialize;
 
 use super::error::LoadError;
 use super::model::{HumSubgoal, Puzzle};
+use crate::limits::{MAX_HUM_SUBGOALS, check_coordinate};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -23,7 +24,16 @@ struct File {
     format: u32,
     scene: String,
     #[serde(default)]
-    hum: Vec<HumSubgoal>,
+    hum: Vec<Entry>,
+}
+
+/// One `[[hum]]` entry, with where its position was written.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Entry {
+    position: toml::Spanned<Vec<f64>>,
+    #[serde(default)]
+    object: Option<String>,
 }
 
 /// Demonstrations read from a file: the scene's file name and the subgoals, in order.
@@ -34,14 +44,19 @@ pub struct Demos {
 }
 
 impl Demos {
-    /// Reads a demonstration file.
+    /// Reads a demonstration file (see [`Demos::from_toml_str`]).
     pub fn load(path: &Path) -> Result<Demos, LoadError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| LoadError::file(path, format!("cannot read: {e}")))?;
-        let f: File = toml::from_str(&text).map_err(|e| {
+        Self::from_toml_str(&super::read_text(path)?, path)
+    }
+
+    /// Parses a demonstration file's text: at most [`MAX_HUM_SUBGOALS`] subgoals, every
+    /// position finite and within [`crate::limits::MAX_COORDINATE`]; `path` is used in error
+    /// messages only.
+    pub fn from_toml_str(text: &str, path: &Path) -> Result<Demos, LoadError> {
+        let f: File = toml::from_str(text).map_err(|e| {
             LoadError::at(
                 path,
-                &text,
+                text,
                 e.span().map(|s| s.start),
                 None,
                 e.message().trim_end().to_string(),
@@ -56,9 +71,45 @@ impl Demos {
                 ),
             ));
         }
+        if f.hum.len() > MAX_HUM_SUBGOALS {
+            return Err(LoadError {
+                field: Some("hum".into()),
+                ..LoadError::file(
+                    path,
+                    format!(
+                        "{} subgoals, more than the {MAX_HUM_SUBGOALS} accepted",
+                        f.hum.len()
+                    ),
+                )
+            });
+        }
+        let mut subgoals = Vec::with_capacity(f.hum.len());
+        for (i, h) in f.hum.into_iter().enumerate() {
+            let at = Some(h.position.span().start);
+            let field = Some(format!("hum[{i}].position"));
+            let Ok(position) = <[f64; 2]>::try_from(h.position.get_ref().as_slice()) else {
+                let n = h.position.get_ref().len();
+                let message = format!("expected an array of 2 numbers, found {n}");
+                return Err(LoadError::at(path, text, at, field, message));
+            };
+            let bad = position.iter().find_map(|v| {
+                if v.is_finite() {
+                    check_coordinate(*v).err()
+                } else {
+                    Some(format!("must be finite, got {v}"))
+                }
+            });
+            if let Some(message) = bad {
+                return Err(LoadError::at(path, text, at, field, message));
+            }
+            subgoals.push(HumSubgoal {
+                position,
+                object: h.object,
+            });
+        }
         Ok(Demos {
             scene: f.scene,
-            subgoals: f.hum,
+            subgoals,
         })
     }
 

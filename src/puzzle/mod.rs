@@ -1,5 +1,6 @@
 //! Puzzles: the model, its validation and its files (native TOML, RAI `.g` import/export).
 
+mod advice;
 mod demos;
 mod error;
 mod model;
@@ -70,20 +71,22 @@ pub fn load(path: &Path) -> Result<Loaded, LoadError> {
 pub fn load_with(path: &Path, opts: &rai::ImportOptions) -> Result<Loaded, LoadError> {
     match Format::of(path)? {
         Format::Toml => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| LoadError::file(path, format!("cannot read: {e}")))?;
+            let text = read_text(path)?;
+            let puzzle = from_toml_str(&text, path)?;
             Ok(Loaded {
-                puzzle: from_toml_str(&text, path)?,
-                warnings: Vec::new(),
+                warnings: puzzle.advice(),
+                puzzle,
                 notes: Vec::new(),
                 rai: None,
             })
         }
         Format::Rai => {
             let imported = rai::import_file_with(path, opts)?;
+            let mut warnings = imported.warnings;
+            warnings.extend(imported.puzzle.advice());
             Ok(Loaded {
                 puzzle: imported.puzzle,
-                warnings: imported.warnings,
+                warnings,
                 notes: imported.notes,
                 rai: Some(RaiInfo {
                     read_as: imported.read_as,
@@ -100,8 +103,7 @@ pub fn load_with(path: &Path, opts: &rai::ImportOptions) -> Result<Loaded, LoadE
 pub fn load_draft(path: &Path) -> Result<Loaded, LoadError> {
     match Format::of(path)? {
         Format::Toml => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| LoadError::file(path, format!("cannot read: {e}")))?;
+            let text = read_text(path)?;
             let (puzzle, problem) = draft_from_toml_str(&text, path)?;
             Ok(Loaded {
                 puzzle,
@@ -112,6 +114,13 @@ pub fn load_draft(path: &Path) -> Result<Loaded, LoadError> {
         }
         Format::Rai => load(path),
     }
+}
+
+/// Reads a puzzle, scene or demonstration file's text, refusing one larger than
+/// [`crate::limits::MAX_FILE_BYTES`].
+pub(crate) fn read_text(path: &Path) -> Result<String, LoadError> {
+    crate::fsutil::read_text_limited(path, crate::limits::MAX_FILE_BYTES)
+        .map_err(|m| LoadError::file(path, m))
 }
 
 /// Saves a puzzle as TOML (atomically: a temporary file beside it, then a rename).

@@ -71,6 +71,11 @@ impl GoalRegion {
         let ly = -s * dx + c * dy;
         lx.abs() <= self.size[0] / 2.0 && ly.abs() <= self.size[1] / 2.0
     }
+
+    /// The axis-aligned box that bounds the region: `[x_min, x_max, y_min, y_max]`, meters.
+    pub fn aabb(&self) -> [f64; 4] {
+        crate::geometry::rotated_aabb(self.center, self.size, self.angle)
+    }
 }
 
 /// A human-demonstrated subgoal (the paper's Hum): a position, optionally for one object.
@@ -121,14 +126,11 @@ impl Puzzle {
                 f64::NEG_INFINITY,
             );
             for w in &self.walls {
-                let b = &w.shape;
-                let (s, c) = b.angle.sin_cos();
-                let rx = (c.abs() * b.size[0] + s.abs() * b.size[1]) / 2.0;
-                let ry = (s.abs() * b.size[0] + c.abs() * b.size[1]) / 2.0;
-                lx = lx.min(b.center[0] - rx);
-                hx = hx.max(b.center[0] + rx);
-                ly = ly.min(b.center[1] - ry);
-                hy = hy.max(b.center[1] + ry);
+                let [bx0, bx1, by0, by1] = w.shape.aabb();
+                lx = lx.min(bx0);
+                hx = hx.max(bx1);
+                ly = ly.min(by0);
+                hy = hy.max(by1);
             }
             x0 = x0.max(lx);
             x1 = x1.min(hx).max(x0);

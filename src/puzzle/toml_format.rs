@@ -21,6 +21,22 @@ pub const WALL_COLOR: Color = [0.6953, 0.515625, 0.453125];
 pub const GOAL_OBJECT_COLOR: Color = [0.0, 0.0, 1.0];
 pub const OBJECT_COLOR: Color = [1.0, 1.0, 1.0];
 
+/// An array of exactly `N` numbers (serde's own fixed-size arrays let extra entries pass).
+fn exact<'de, D: serde::Deserializer<'de>, const N: usize>(d: D) -> Result<[f64; N], D::Error> {
+    let v = Vec::<f64>::deserialize(d)?;
+    let n = v.len();
+    v.try_into().map_err(|_| {
+        serde::de::Error::invalid_length(n, &format!("an array of {N} numbers").as_str())
+    })
+}
+
+/// [`exact`] for an optional field.
+fn exact_opt<'de, D: serde::Deserializer<'de>, const N: usize>(
+    d: D,
+) -> Result<Option<[f64; N]>, D::Error> {
+    exact(d).map(Some)
+}
+
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
 }
@@ -46,14 +62,18 @@ struct File {
 #[serde(deny_unknown_fields)]
 struct FileAgent {
     radius: f64,
+    #[serde(deserialize_with = "exact")]
     start: [f64; 2],
+    #[serde(deserialize_with = "exact")]
     limits: [f64; 4],
 }
 
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct FileGoal {
+    #[serde(deserialize_with = "exact")]
     center: [f64; 2],
+    #[serde(deserialize_with = "exact")]
     size: [f64; 2],
     #[serde(default, skip_serializing_if = "is_zero")]
     angle: f64,
@@ -63,13 +83,15 @@ struct FileGoal {
 #[serde(deny_unknown_fields)]
 struct FileWall {
     name: String,
+    #[serde(deserialize_with = "exact")]
     center: [f64; 2],
+    #[serde(deserialize_with = "exact")]
     size: [f64; 2],
     #[serde(default)]
     radius: f64,
     #[serde(default, skip_serializing_if = "is_zero")]
     angle: f64,
-    #[serde(default = "wall_color")]
+    #[serde(default = "wall_color", deserialize_with = "exact")]
     color: Color,
 }
 
@@ -83,18 +105,22 @@ struct FileObject {
     name: String,
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     goal: bool,
+    #[serde(deserialize_with = "exact")]
     center: [f64; 2],
+    #[serde(deserialize_with = "exact")]
     size: [f64; 2],
     #[serde(default)]
     radius: f64,
     #[serde(default, skip_serializing_if = "is_zero")]
     angle: f64,
+    #[serde(default, deserialize_with = "exact_opt")]
     color: Option<Color>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct FileHum {
+    #[serde(deserialize_with = "exact")]
     position: [f64; 2],
     #[serde(default, skip_serializing_if = "Option::is_none")]
     object: Option<String>,

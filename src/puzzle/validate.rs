@@ -10,6 +10,7 @@ use std::collections::HashSet;
 
 use super::model::{Puzzle, RoundedBox};
 use crate::geometry::{COLLISION_TOLERANCE, Mover, Obstacle, Vec2, World};
+use crate::limits::{MAX_HUM_SUBGOALS, MAX_SHAPES, check_coordinate};
 
 /// What kind of problem a [`ModelError`] is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -20,6 +21,8 @@ pub enum ProblemKind {
     GoalObject,
     /// A Hum subgoal names no object of the puzzle.
     HumObject,
+    /// Something lies wholly outside what the agent's workspace limits let it reach.
+    Workspace,
     /// Something starts in collision (penetration beyond [`COLLISION_TOLERANCE`]).
     Collision,
 }
@@ -96,15 +99,22 @@ fn subject_of_field(field: &str) -> Option<Subject> {
     }
 }
 
+/// Finite and within [`crate::limits::MAX_COORDINATE`] of the origin, each component.
 fn finite2(field: &str, v: [f64; 2]) -> Result<(), ModelError> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(err(
+    if !v.iter().all(|x| x.is_finite()) {
+        return Err(err(
             field,
             format!("must be finite, got [{}, {}]", v[0], v[1]),
-        ))
+        ));
     }
+    bounded(field, &v)
+}
+
+/// Every value within [`crate::limits::MAX_COORDINATE`].
+fn bounded(field: &str, v: &[f64]) -> Result<(), ModelError> {
+    v.iter()
+        .try_for_each(|x| check_coordinate(*x))
+        .map_err(|m| err(field, m))
 }
 
 fn positive2(field: &str, v: [f64; 2]) -> Result<(), ModelError> {
@@ -219,8 +229,51 @@ impl Puzzle {
                 ));
             }
         }
+        self.outside_workspace(&mut out);
         self.start_collisions(&mut out);
         out
+    }
+
+    /// The goal object and the goal region where they lie wholly beyond reach, added to `out`:
+    /// then the puzzle cannot be solved. The agent's disk covers the limits grown by its
+    /// radius, and the goal object must overlap that to be picked; the goal object's center
+    /// reaches the limits grown by the radius and the object's circumradius. (Walls and other
+    /// objects beyond reach are only warned about: see [`Puzzle::advice`].)
+    fn outside_workspace(&self, out: &mut Vec<ModelError>) {
+        let Some(g) = self.goal_object() else {
+            return;
+        };
+        let o = &self.objects[g];
+        let limits = format!("{:?}", self.agent.limits);
+        if self.beyond_reach(o.shape.aabb(), self.agent.radius) {
+            out.push(model_err(
+                ProblemKind::Workspace,
+                Some(Subject::Object(g)),
+                format!("objects[{g}].center"),
+                format!(
+                    "the goal object '{}' lies wholly outside the agent's reach (agent.limits {limits} grown by the radius): it can never be picked",
+                    o.name
+                ),
+            ));
+        }
+        let s = o.shape.size;
+        if self.beyond_reach(self.goal.aabb(), self.agent.radius + s[0].hypot(s[1]) / 2.0) {
+            out.push(model_err(
+                ProblemKind::Workspace,
+                Some(Subject::Goal),
+                "goal.center",
+                format!(
+                    "the goal region lies wholly outside where the goal object's center can be carried (agent.limits {limits} grown by the radius and the object's circumradius)"
+                ),
+            ));
+        }
+    }
+
+    /// Whether the box `b` (`[x_min, x_max, y_min, y_max]`) misses the agent's limits grown
+    /// by `by` meters on every side.
+    pub(crate) fn beyond_reach(&self, b: [f64; 4], by: f64) -> bool {
+        let [x0, x1, y0, y1] = self.agent.limits;
+        b[1] < x0 - by || b[0] > x1 + by || b[3] < y0 - by || b[2] > y1 + by
     }
 
     /// The field checks, in order; the first failure.
@@ -232,6 +285,7 @@ impl Puzzle {
                 format!("must be finite and positive, got {}", a.radius),
             ));
         }
+        bounded("agent.radius", &[a.radius])?;
         finite2("agent.start", a.start)?;
         let [x0, x1, y0, y1] = a.limits;
         if !a.limits.iter().all(|v| v.is_finite()) || x0 > x1 || y0 > y1 {
@@ -240,6 +294,23 @@ impl Puzzle {
                 format!(
                     "must be finite [x_min, x_max, y_min, y_max] with min <= max, got {:?}",
                     a.limits
+                ),
+            ));
+        }
+        bounded("agent.limits", &a.limits)?;
+        let shapes = self.walls.len() + self.objects.len();
+        if shapes > MAX_SHAPES {
+            return Err(err(
+                "objects",
+                format!("{shapes} walls and objects, more than the {MAX_SHAPES} accepted"),
+            ));
+        }
+        if self.hum_subgoals.len() > MAX_HUM_SUBGOALS {
+            return Err(err(
+                "hum",
+                format!(
+                    "{} Hum subgoals, more than the {MAX_HUM_SUBGOALS} accepted",
+                    self.hum_subgoals.len()
                 ),
             ));
         }

@@ -535,6 +535,11 @@ impl Recorder {
                 self.iteration,
                 nodes.len()
             ),
+            Status::Capped => format!(
+                "not solved: stopped at the cap of {} configurations ({} iterations)",
+                nodes.len(),
+                self.iteration
+            ),
             Status::Running => format!(
                 "not solved: out of time after {} iterations ({} configurations)",
                 self.iteration,

@@ -87,6 +87,9 @@ pub enum SearchEvent {
     InvalidPlan { node: usize, reason: String },
     /// Every configuration was tried twice: no plan.
     Exhausted,
+    /// The list L reached its cap of `configurations` (`SearchConfig::max_configurations`):
+    /// the search stops, unsolved.
+    Capped { configurations: usize },
     /// After the first plan, the anytime improvement found a better one.
     Improved(Improvement),
 }
@@ -151,6 +154,9 @@ impl SearchEvent {
                 format!("x{node}: BUG: the plan found is invalid: {reason}")
             }
             SearchEvent::Exhausted => "every configuration was tried twice".to_string(),
+            SearchEvent::Capped { configurations } => {
+                format!("stopped at the cap of {configurations} configurations")
+            }
             SearchEvent::Improved(i) => {
                 let from = match i.source {
                     ImproveSource::Restart { seed } => format!("Alg. 1 restarted with seed {seed}"),

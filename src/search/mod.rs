@@ -64,6 +64,8 @@ pub enum Status {
     Solved(Plan),
     /// Every configuration was tried twice (or the baseline used its restarts).
     Exhausted,
+    /// The list L reached `SearchConfig::max_configurations` before a plan was found.
+    Capped,
 }
 
 /// Counters of a search.
@@ -158,6 +160,16 @@ impl ForwardSearch {
         self.deadline.is_some_and(|d| Instant::now() >= d)
     }
 
+    /// Whether the list L is full: then the search ends [`Status::Capped`] (reported once).
+    fn capped(&mut self, events: &mut Vec<SearchEvent>) -> bool {
+        cap_reached(
+            &mut self.status,
+            self.tree.nodes.len(),
+            self.ctx.cfg.max_configurations,
+            events,
+        )
+    }
+
     /// Validates and reports a found solution: the pick-places to `node`, then `tail`.
     fn finish(&mut self, node: usize, tail: Vec<PickPlace>, events: &mut Vec<SearchEvent>) {
         let mut steps = self.tree.steps_to(node);
@@ -200,6 +212,9 @@ impl ForwardSearch {
             events.push(SearchEvent::Exhausted);
             return events;
         };
+        if self.capped(&mut events) {
+            return events;
+        }
         self.counts.iterations += 1;
         let n = &mut self.tree.nodes[node];
         n.visits += 1;
@@ -232,7 +247,7 @@ impl ForwardSearch {
         // One free-agent C-space of x serves every subproblem from it.
         let free = CSpace::new(self.ctx.task.world(), &x.objects, Mover::Free);
         for o in 0..x.objects.len() {
-            if self.late() {
+            if self.late() || self.status != Status::Running {
                 break;
             }
             self.expand(node, &x, o, &free, &mut events);
@@ -260,7 +275,13 @@ impl ForwardSearch {
         let kept = proposal.kept.clone();
         events.push(SearchEvent::SubgoalsProposed { node, proposal });
         for z in kept {
-            if self.late() {
+            let full = cap_reached(
+                &mut self.status,
+                self.tree.nodes.len(),
+                ctx.cfg.max_configurations,
+                events,
+            );
+            if full || self.deadline.is_some_and(|d| Instant::now() >= d) {
                 break;
             }
             self.counts.subproblems += 1;
@@ -367,4 +388,25 @@ impl ForwardSearch {
         }
         &self.status
     }
+}
+
+/// Whether a list L of `nodes` configurations has reached `cap` (at least 1): then `status`
+/// becomes [`Status::Capped`] and the event is reported, once.
+fn cap_reached(
+    status: &mut Status,
+    nodes: usize,
+    cap: usize,
+    events: &mut Vec<SearchEvent>,
+) -> bool {
+    if *status == Status::Capped {
+        return true;
+    }
+    if nodes < cap.max(1) {
+        return false;
+    }
+    *status = Status::Capped;
+    events.push(SearchEvent::Capped {
+        configurations: nodes,
+    });
+    true
 }

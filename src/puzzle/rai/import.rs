@@ -134,7 +134,7 @@ fn color(f: &Frame, default: Color) -> Result<Color, LoadError> {
     let Some(c) = numbers(f, "color")? else {
         return Ok(default);
     };
-    if c.len() < 3 || c.iter().any(|x| !x.is_finite()) {
+    if !(3..=4).contains(&c.len()) || c.iter().any(|x| !x.is_finite()) {
         return Err(frame_err(
             f,
             Some("color"),
@@ -238,32 +238,41 @@ fn footprint(f: &Frame, pose: &Isometry3<f64>) -> Result<RoundedBox, LoadError> 
     let kind = shape_kind(f)
         .ok_or_else(|| frame_err(f, Some("shape"), "missing: a colliding frame needs a shape"))?;
     let size = numbers(f, "size")?.ok_or_else(|| frame_err(f, Some("size"), "missing"))?;
-    let need = |n: usize| {
-        if size.len() < n {
+    // How many numbers each shape's size has, at least and at most, and what they are.
+    let need = |lo: usize, hi: usize, what: &str| {
+        if (lo..=hi).contains(&size.len()) {
+            Ok(())
+        } else {
+            let count = if lo == hi {
+                format!("{lo}")
+            } else {
+                format!("{lo} to {hi}")
+            };
             Err(frame_err(
                 f,
                 Some("size"),
-                format!("a {kind} needs at least {n} numbers, found {}", size.len()),
+                format!(
+                    "a {kind}'s size has {count} numbers {what}, found {}",
+                    size.len()
+                ),
             ))
-        } else {
-            Ok(())
         }
     };
     let (sx, sy, r) = match kind {
         "ssBox" => {
-            need(4)?;
+            need(4, 4, "[x y z corner-radius]")?;
             (size[0], size[1], size[3])
         }
         "box" => {
-            need(3)?;
+            need(3, 3, "[x y z]")?;
             (size[0], size[1], 0.0)
         }
         "ssCylinder" | "cylinder" | "capsule" => {
-            need(2)?;
+            need(2, 3, "[height radius] (an ssCylinder may add its rounding)")?;
             (2.0 * size[1], 2.0 * size[1], size[1])
         }
         "sphere" => {
-            need(1)?;
+            need(1, 1, "[radius]")?;
             (2.0 * size[0], 2.0 * size[0], size[0])
         }
         other => {
@@ -374,10 +383,9 @@ pub fn puzzle_from_graph_with(
     let (ego_i, ego) = one_frame(&g, AGENT_FRAME)?
         .ok_or_else(|| missing("no agent: the scene has no frame 'ego'"))?;
     let radius = match shape_kind(ego) {
-        Some("ssCylinder" | "cylinder" | "capsule") => {
-            numbers(ego, "size")?.and_then(|s| s.get(1).copied())
+        Some("ssCylinder" | "cylinder" | "capsule" | "sphere") => {
+            footprint(ego, &poses[ego_i])?.radius
         }
-        Some("sphere") => numbers(ego, "size")?.and_then(|s| s.first().copied()),
         other => {
             return Err(frame_err(
                 ego,
@@ -388,14 +396,7 @@ pub fn puzzle_from_graph_with(
                 ),
             ));
         }
-    }
-    .ok_or_else(|| {
-        frame_err(
-            ego,
-            Some("size"),
-            "the agent's size needs its radius: [height radius ...]",
-        )
-    })?;
+    };
     let (sx, sy, _) = planar(ego, &poses[ego_i])?;
     let parent_i = parent_index(&g.frames, ego)?;
     let parent_pose = parent_i.map_or_else(Isometry3::identity, |p| poses[p]);

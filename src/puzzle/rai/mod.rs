@@ -14,7 +14,9 @@ pub use import::{
     AGENT_FRAME, GOAL_FRAME, GOAL_OBJECT_FRAME, Imported, SUBGOAL_PREFIX, Sources,
     puzzle_from_graph, puzzle_from_graph_with,
 };
-pub use parse::{Attr, DialectHints, Frame, Graph, Value, parse_graph_str, read_graph};
+pub use parse::{
+    Attr, DialectHints, Frame, Graph, ReadFile, Value, parse_graph_str, read_graph, read_graph_with,
+};
 
 use std::path::Path;
 
@@ -33,4 +35,14 @@ pub fn import_file_with(path: &Path, opts: &ImportOptions) -> Result<Imported, L
 /// Imports `.g` text as if it were the file `path` (includes resolve relative to it).
 pub fn import_str(text: &str, path: &Path) -> Result<Imported, LoadError> {
     puzzle_from_graph(parse_graph_str(text, path)?, path)
+}
+
+/// Reads and imports the `.g` scene at `path`, getting every file (itself and its includes)
+/// through `read`: an in-memory file set, say.
+pub fn import_with_files(
+    path: &Path,
+    read: ReadFile<'_>,
+    opts: &ImportOptions,
+) -> Result<Imported, LoadError> {
+    puzzle_from_graph_with(read_graph_with(path, read)?, path, opts)
 }

@@ -16,10 +16,10 @@
 use std::path::{Path, PathBuf};
 
 use super::lexer::{Lexer, Tok};
+use crate::limits::{
+    MAX_FILE_BYTES, MAX_FRAMES, MAX_INCLUDE_DEPTH, MAX_INCLUDED_FILES, MAX_NESTING,
+};
 use crate::puzzle::error::LoadError;
-
-/// Deepest `Include` nesting accepted; deeper is taken as a cycle.
-const MAX_INCLUDE_DEPTH: usize = 16;
 
 /// A value of a frame attribute.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,6 +90,8 @@ pub struct Graph {
     pub notes: Vec<String>,
     /// Constructs met that belong to one dialect only.
     pub hints: DialectHints,
+    /// Frames, `Include`s, `Edit`s and `Delete:`s read so far, for [`MAX_FRAMES`].
+    statements: usize,
 }
 
 /// Where constructs of one dialect only were met: `file:line: construct`.
@@ -129,6 +131,8 @@ struct Parser<'a> {
     pos: usize,
     path: &'a Path,
     last_line: usize,
+    /// How many `{ }` sets the parser is inside, in attribute values.
+    nesting: usize,
 }
 
 impl<'a> Parser<'a> {
@@ -269,7 +273,20 @@ impl<'a> Parser<'a> {
             Some(Tok::Str(s)) => Ok(Value::Str(s)),
             Some(Tok::Word(w)) => Ok(Value::Ident(w)),
             Some(Tok::Transform(t)) => Ok(Value::Transform(t)),
-            Some(Tok::Punct('{')) => Ok(Value::Set(self.attrs(frame, warnings)?)),
+            Some(Tok::Punct('{')) => {
+                if self.nesting >= MAX_NESTING {
+                    return Err(err(
+                        self.path,
+                        line,
+                        field(),
+                        format!("sets nested deeper than {MAX_NESTING}"),
+                    ));
+                }
+                self.nesting += 1;
+                let attrs = self.attrs(frame, warnings);
+                self.nesting -= 1;
+                Ok(Value::Set(attrs?))
+            }
             Some(Tok::Punct('[')) => {
                 let mut xs = Vec::new();
                 // Row lengths of a `;`-separated matrix, the last row still open.
@@ -432,48 +449,111 @@ fn describe(t: &Tok) -> String {
     }
 }
 
-/// Reads a `.g` file and the files it includes.
+/// Reads a `.g` file and the files it includes, from the file system.
 pub fn read_graph(path: &Path) -> Result<Graph, LoadError> {
+    read_graph_with(path, &|p: &Path| {
+        crate::fsutil::read_text_limited(p, MAX_FILE_BYTES)
+    })
+}
+
+/// Reads a `.g` file and the files it includes through `read`, which returns a file's text or
+/// why it cannot (an in-memory file set, say). At most [`MAX_INCLUDED_FILES`] files and
+/// [`MAX_FILE_BYTES`] bytes in all are read, nested at most [`MAX_INCLUDE_DEPTH`] deep.
+pub fn read_graph_with(path: &Path, read: ReadFile<'_>) -> Result<Graph, LoadError> {
     let mut g = Graph::default();
-    read_into(path, &mut g, 0, None)?;
+    let mut r = Reading {
+        read,
+        files: 0,
+        bytes: 0,
+    };
+    read_into(path, &mut g, &mut r, 0, None)?;
     Ok(g)
 }
 
 /// Reads `.g` text as if it were the file `path` (includes resolve relative to it).
 pub fn parse_graph_str(text: &str, path: &Path) -> Result<Graph, LoadError> {
     let mut g = Graph::default();
-    parse_into(text, path, &mut g, 0)?;
+    let mut r = Reading {
+        read: &|p: &Path| crate::fsutil::read_text_limited(p, MAX_FILE_BYTES),
+        files: 1,
+        bytes: text.len() as u64,
+    };
+    parse_into(text, path, &mut g, &mut r, 0)?;
     Ok(g)
+}
+
+/// How a `.g` reader gets a file's text: `Ok(text)` or `Err(why not)`.
+pub type ReadFile<'a> = &'a dyn Fn(&Path) -> Result<String, String>;
+
+/// What one scene's reading has used so far.
+struct Reading<'a> {
+    read: ReadFile<'a>,
+    files: usize,
+    bytes: u64,
 }
 
 fn read_into(
     path: &Path,
     g: &mut Graph,
+    r: &mut Reading<'_>,
     depth: usize,
     from: Option<(&Path, usize)>,
 ) -> Result<(), LoadError> {
-    let text = std::fs::read_to_string(path).map_err(|e| match from {
+    let refuse = |msg: String| match from {
         Some((file, line)) => err(
             file,
             line,
-            None,
-            format!("cannot read included file {}: {e}", path.display()),
+            Some("Include".into()),
+            format!("cannot read included file {}: {msg}", path.display()),
         ),
-        None => LoadError::file(path, format!("cannot read: {e}")),
-    })?;
-    parse_into(&text, path, g, depth)
+        None => LoadError::file(path, msg),
+    };
+    if r.files >= MAX_INCLUDED_FILES {
+        return Err(refuse(format!(
+            "the scene reads more than {MAX_INCLUDED_FILES} files in all (docs/limits.md)"
+        )));
+    }
+    let text = (r.read)(path).map_err(refuse)?;
+    r.files += 1;
+    r.bytes += text.len() as u64;
+    if r.bytes > MAX_FILE_BYTES {
+        return Err(refuse(format!(
+            "the scene and its includes have more than {MAX_FILE_BYTES} bytes in all (docs/limits.md)"
+        )));
+    }
+    parse_into(&text, path, g, r, depth)
 }
 
-fn parse_into(text: &str, path: &Path, g: &mut Graph, depth: usize) -> Result<(), LoadError> {
+fn parse_into(
+    text: &str,
+    path: &Path,
+    g: &mut Graph,
+    r: &mut Reading<'_>,
+    depth: usize,
+) -> Result<(), LoadError> {
     let toks = tokenize(text, path)?;
     let mut p = Parser {
         toks,
         pos: 0,
         path,
         last_line: 1,
+        nesting: 0,
     };
     while let Some(tok) = p.peek().cloned() {
         let line = p.line();
+        if matches!(&tok, Tok::Word(_) | Tok::Str(_) | Tok::Punct('(' | '{')) {
+            g.statements += 1;
+            if g.statements > MAX_FRAMES {
+                return Err(err(
+                    path,
+                    line,
+                    None,
+                    format!(
+                        "more than {MAX_FRAMES} frames, Edit and Delete statements (docs/limits.md)"
+                    ),
+                ));
+            }
+        }
         let here = || format!("{}:{line}", path.display());
         match tok {
             Tok::Word(w) if w == "Include" => {
@@ -510,7 +590,7 @@ fn parse_into(text: &str, path: &Path, g: &mut Graph, depth: usize) -> Result<()
                     ));
                 }
                 let base = path.parent().unwrap_or(Path::new(""));
-                read_into(&base.join(&file), g, depth + 1, Some((path, line)))?;
+                read_into(&base.join(&file), g, r, depth + 1, Some((path, line)))?;
             }
             Tok::Word(w) if w == "Delete" => {
                 p.bump();
