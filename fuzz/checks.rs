@@ -5,6 +5,9 @@
 //! accepts must hold up: a puzzle is valid and survives a save and a reload, a plan JSON writes
 //! back to itself, demonstrations apply to a puzzle that stays valid.
 
+// Each fuzz target uses one of these functions.
+#![allow(dead_code)]
+
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
