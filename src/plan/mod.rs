@@ -109,27 +109,21 @@ impl Plan {
         })?;
         let points: usize = plan.segments.iter().map(|s| s.path().len()).sum();
         if points > MAX_PLAN_POINTS {
-            return Err(LoadError {
-                path: path.to_path_buf(),
-                line: None,
-                column: None,
-                field: Some("segments".into()),
-                message: format!(
-                    "{points} points in all, more than the {MAX_PLAN_POINTS} a plan may have"
-                ),
-            });
+            return Err(LoadError::in_field(
+                path,
+                "segments",
+                format!("{points} points in all, more than the {MAX_PLAN_POINTS} a plan may have"),
+            ));
         }
         if plan.format != PLAN_FORMAT_VERSION {
-            return Err(LoadError {
-                path: path.to_path_buf(),
-                line: None,
-                column: None,
-                field: Some("format".into()),
-                message: format!(
+            return Err(LoadError::in_field(
+                path,
+                "format",
+                format!(
                     "unsupported plan format {}: this build reads format {PLAN_FORMAT_VERSION}",
                     plan.format
                 ),
-            });
+            ));
         }
         Ok(plan)
     }

@@ -72,16 +72,14 @@ impl Demos {
             ));
         }
         if f.hum.len() > MAX_HUM_SUBGOALS {
-            return Err(LoadError {
-                field: Some("hum".into()),
-                ..LoadError::file(
-                    path,
-                    format!(
-                        "{} subgoals, more than the {MAX_HUM_SUBGOALS} accepted",
-                        f.hum.len()
-                    ),
-                )
-            });
+            return Err(LoadError::in_field(
+                path,
+                "hum",
+                format!(
+                    "{} subgoals, more than the {MAX_HUM_SUBGOALS} accepted",
+                    f.hum.len()
+                ),
+            ));
         }
         let mut subgoals = Vec::with_capacity(f.hum.len());
         for (i, h) in f.hum.into_iter().enumerate() {
@@ -117,24 +115,20 @@ impl Demos {
     pub fn apply(&self, puzzle: &mut Puzzle, path: &Path) -> Result<(), LoadError> {
         for (i, h) in self.subgoals.iter().enumerate() {
             if !h.position.iter().all(|v| v.is_finite()) {
-                return Err(LoadError {
-                    path: path.into(),
-                    line: None,
-                    column: None,
-                    field: Some(format!("hum[{i}].position")),
-                    message: "must be finite".into(),
-                });
+                return Err(LoadError::in_field(
+                    path,
+                    format!("hum[{i}].position"),
+                    "must be finite",
+                ));
             }
             if let Some(o) = &h.object
                 && puzzle.object_index(o).is_none()
             {
-                return Err(LoadError {
-                    path: path.into(),
-                    line: None,
-                    column: None,
-                    field: Some(format!("hum[{i}].object")),
-                    message: format!("the scene has no object named '{o}'"),
-                });
+                return Err(LoadError::in_field(
+                    path,
+                    format!("hum[{i}].object"),
+                    format!("the scene has no object named '{o}'"),
+                ));
             }
         }
         puzzle.hum_subgoals.extend(self.subgoals.iter().cloned());

@@ -48,6 +48,18 @@ impl LoadError {
         }
     }
 
+    /// An error about one field of the file, at no known line.
+    pub fn in_field(
+        path: impl Into<PathBuf>,
+        field: impl Into<String>,
+        message: impl Into<String>,
+    ) -> Self {
+        Self {
+            field: Some(field.into()),
+            ..Self::file(path, message)
+        }
+    }
+
     /// An error at a byte offset of `text`.
     pub fn at(
         path: impl Into<PathBuf>,
