@@ -21,6 +21,10 @@ use crate::search::{
 
 /// Lines of the event log kept in the UI.
 pub const LOG_LINES: usize = 2000;
+/// Btl density grids kept for the canvas: those of the latest proposals. Older proposals keep
+/// their candidates but drop their grid (a few to a hundred kilobytes each), so that a long run
+/// does not grow by a grid per expansion.
+pub const DENSITY_GRIDS: usize = 256;
 /// Shortest interval between repaints the worker asks for while running.
 pub const REPAINT_EVERY: Duration = Duration::from_millis(50);
 
@@ -65,7 +69,7 @@ pub struct Stepper {
     /// The list L, as far as reported.
     pub nodes: Vec<Node>,
     /// Per configuration: the candidates proposed and the subproblems failed when it was
-    /// expanded.
+    /// expanded. Only the latest [`DENSITY_GRIDS`] proposals keep their Btl density grid.
     pub proposals: Vec<Vec<Proposal>>,
     pub failures: Vec<Vec<Failure>>,
     /// The configuration selected by the last iteration.
@@ -87,6 +91,8 @@ pub struct Stepper {
     /// Whether the worker is running freely (Run) rather than waiting for a Step, as far as
     /// the UI knows (set at once by [`Stepper::run`] and [`Stepper::pause`]).
     pub running: bool,
+    /// The proposals that still hold a density grid, oldest first: (configuration, index).
+    with_density: std::collections::VecDeque<(usize, usize)>,
     /// Commands sent to the worker, and those it has reported on.
     sent: u64,
     acked: u64,
@@ -121,6 +127,7 @@ impl Stepper {
             failures: Vec::new(),
             last_selected: None,
             log: Vec::new(),
+            with_density: std::collections::VecDeque::new(),
             counts: Counts::default(),
             status: Status::Running,
             optimized: None,
@@ -216,6 +223,9 @@ impl Stepper {
                 SearchEvent::NodeSelected { node, .. } => self.last_selected = Some(*node),
                 SearchEvent::SubgoalsProposed { node, proposal } => {
                     if let Some(p) = self.proposals.get_mut(*node) {
+                        if proposal.density.is_some() {
+                            self.with_density.push_back((*node, p.len()));
+                        }
                         p.push(proposal.clone());
                     }
                 }
@@ -225,6 +235,13 @@ impl Stepper {
                     }
                 }
                 _ => {}
+            }
+        }
+        while self.with_density.len() > DENSITY_GRIDS {
+            if let Some((node, i)) = self.with_density.pop_front()
+                && let Some(p) = self.proposals.get_mut(node).and_then(|v| v.get_mut(i))
+            {
+                p.density = None;
             }
         }
         if self.log.len() > LOG_LINES {
@@ -501,6 +518,64 @@ mod tests {
                 .last();
             assert_eq!(above.map(|r| r.0), Some(parent));
         }
+    }
+
+    #[test]
+    fn only_the_latest_proposals_keep_their_density_grid() {
+        let p = crate::puzzle::load("puzzles/free-cube.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        let mut st = Stepper::start(p, SearchConfig::default(), 0, None);
+        let end = Instant::now() + Duration::from_secs(30);
+        while st.nodes.is_empty() && Instant::now() < end {
+            st.poll();
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        let grid = std::sync::Arc::new(crate::subgoals::DensityGrid {
+            origin: crate::geometry::Vec2::ZERO,
+            cell: 0.1,
+            width: 2,
+            height: 2,
+            density: vec![1.0; 4],
+        });
+        let proposal = |object| Proposal {
+            object,
+            raw: Vec::new(),
+            kept: Vec::new(),
+            density: Some(grid.clone()),
+        };
+        let n = DENSITY_GRIDS + 44;
+        let events = (0..n)
+            .map(|i| SearchEvent::SubgoalsProposed {
+                node: 0,
+                proposal: proposal(i),
+            })
+            .collect();
+        st.apply(Update {
+            new_nodes: Vec::new(),
+            visits: vec![0],
+            events,
+            counts: st.counts,
+            status: Status::Running,
+            elapsed: Duration::ZERO,
+            running: false,
+            acked: st.acked,
+            optimized: None,
+            improved: None,
+            improving: false,
+        });
+        let kept = &st.proposals[0];
+        assert_eq!(kept.len(), n, "every proposal is kept");
+        let with: Vec<usize> = kept
+            .iter()
+            .filter(|p| p.density.is_some())
+            .map(|p| p.object)
+            .collect();
+        assert_eq!(
+            with,
+            (n - DENSITY_GRIDS..n).collect::<Vec<_>>(),
+            "the latest keep theirs"
+        );
     }
 
     #[test]
