@@ -53,7 +53,7 @@ pub fn check_coordinate(x: f64) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "{x} is beyond the bound of {MAX_COORDINATE:e} m on every coordinate and size"
+            "{x:e} is beyond the bound of {MAX_COORDINATE:e} m on every coordinate and size"
         ))
     }
 }
