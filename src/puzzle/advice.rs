@@ -58,24 +58,7 @@ impl Puzzle {
     /// A warning when the agent's limits reach far past the walls' extent: by more than 1 m,
     /// and by more than the walls' extent itself on that axis.
     fn limits_beyond_walls(&self) -> Option<String> {
-        if self.walls.is_empty() {
-            return None;
-        }
-        let mut b = [
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        ];
-        for w in &self.walls {
-            let a = w.shape.aabb();
-            b = [
-                b[0].min(a[0]),
-                b[1].max(a[1]),
-                b[2].min(a[2]),
-                b[3].max(a[3]),
-            ];
-        }
+        let b = self.walls_extent()?;
         let l = self.agent.limits;
         let over = [b[0] - l[0], l[1] - b[1], b[2] - l[2], l[3] - b[3]];
         let extent = [b[1] - b[0], b[1] - b[0], b[3] - b[2], b[3] - b[2]];

@@ -118,26 +118,26 @@ impl Puzzle {
     /// there are walls), `[x_min, x_max, y_min, y_max]`, meters.
     pub fn bounds(&self) -> [f64; 4] {
         let [mut x0, mut x1, mut y0, mut y1] = self.agent.limits;
-        if !self.walls.is_empty() {
-            let (mut lx, mut hx, mut ly, mut hy) = (
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-            );
-            for w in &self.walls {
-                let [bx0, bx1, by0, by1] = w.shape.aabb();
-                lx = lx.min(bx0);
-                hx = hx.max(bx1);
-                ly = ly.min(by0);
-                hy = hy.max(by1);
-            }
+        if let Some([lx, hx, ly, hy]) = self.walls_extent() {
             x0 = x0.max(lx);
             x1 = x1.min(hx).max(x0);
             y0 = y0.max(ly);
             y1 = y1.min(hy).max(y0);
         }
         [x0, x1, y0, y1]
+    }
+
+    /// The box bounding every wall, `[x_min, x_max, y_min, y_max]`, meters; `None` without
+    /// walls.
+    pub fn walls_extent(&self) -> Option<[f64; 4]> {
+        self.walls.iter().map(|w| w.shape.aabb()).reduce(|b, a| {
+            [
+                b[0].min(a[0]),
+                b[1].max(a[1]),
+                b[2].min(a[2]),
+                b[3].max(a[3]),
+            ]
+        })
     }
 
     /// Index of the object called `name`.

@@ -281,7 +281,7 @@ impl ForwardSearch {
                 ctx.cfg.max_configurations,
                 events,
             );
-            if full || self.deadline.is_some_and(|d| Instant::now() >= d) {
+            if full || self.late() {
                 break;
             }
             self.counts.subproblems += 1;
