@@ -43,6 +43,7 @@ fn motion_queries(c: &mut Criterion) {
                     x.agent,
                     Vec2::new(1.0, -1.5),
                     &lattice,
+                    &subgoal::stop::Stop::never(),
                     &mut rng,
                 )
                 .is_ok(),
@@ -64,6 +65,7 @@ fn motion_queries(c: &mut Criterion) {
                     x.agent,
                     Vec2::new(-1.5, 1.5),
                     &lattice,
+                    &subgoal::stop::Stop::never(),
                     &mut rng,
                 )
                 .is_ok(),
@@ -90,6 +92,7 @@ fn motion_queries(c: &mut Criterion) {
                     agent,
                     Vec2::new(1.5, 1.2),
                     &lattice,
+                    &subgoal::stop::Stop::never(),
                     &mut rng,
                 )
                 .is_ok(),
@@ -111,6 +114,7 @@ fn motion_queries(c: &mut Criterion) {
                     x.agent,
                     Vec2::new(-1.5, -1.5),
                     &rrt,
+                    &subgoal::stop::Stop::never(),
                     &mut rng,
                 )
                 .is_ok(),
@@ -136,7 +140,18 @@ fn subproblems(c: &mut Criterion) {
                 let mut rng = ChaCha8Rng::seed_from_u64(1);
                 let mut stats = SubStats::default();
                 let g = Subgoal { object: gi, place };
-                black_box(sub_solve(&task, &x, g, &cfg, &mut rng, &mut stats).is_ok())
+                black_box(
+                    sub_solve(
+                        &task,
+                        &x,
+                        g,
+                        &cfg,
+                        &subgoal::stop::Stop::never(),
+                        &mut rng,
+                        &mut stats,
+                    )
+                    .is_ok(),
+                )
             })
         });
     }

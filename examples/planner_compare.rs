@@ -60,7 +60,17 @@ fn main() {
             let t = Instant::now();
             for seed in 0..10 {
                 let mut rng = ChaCha8Rng::seed_from_u64(seed);
-                if motion::plan(&w, &x.objects, Mover::Free, x.agent, *goal, cfg, &mut rng).is_ok()
+                if motion::plan(
+                    &w,
+                    &x.objects,
+                    Mover::Free,
+                    x.agent,
+                    *goal,
+                    cfg,
+                    &subgoal::stop::Stop::never(),
+                    &mut rng,
+                )
+                .is_ok()
                 {
                     ok += 1;
                 }

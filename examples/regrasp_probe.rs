@@ -68,7 +68,17 @@ fn main() {
             object: gi,
             place: Place::InRegion(p.goal),
         };
-        if sub_solve(&w, &x, g, &cfg, &mut rng, &mut stats).is_ok() {
+        if sub_solve(
+            &w,
+            &x,
+            g,
+            &cfg,
+            &subgoal::stop::Stop::never(),
+            &mut rng,
+            &mut stats,
+        )
+        .is_ok()
+        {
             println!(
                 "goal reached after {} configurations, {:.1} s; the chain, last first:",
                 seen.len(),
@@ -100,6 +110,7 @@ fn main() {
                         place: Place::At(z),
                     },
                     &cfg,
+                    &subgoal::stop::Stop::never(),
                     &mut rng,
                     &mut stats,
                 ) && seen.insert(key(&next))

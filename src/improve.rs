@@ -33,6 +33,7 @@ use crate::optimize::{OptimizeConfig, Quality, optimize};
 use crate::plan::{Plan, validate};
 use crate::puzzle::Puzzle;
 use crate::search::{ForwardSearch, ImproveSource, Improvement, SearchConfig, SearchEvent, Status};
+use crate::stop::Stop;
 use crate::subproblem::{SubStats, to_plan};
 use crate::task::Task;
 
@@ -239,8 +240,8 @@ impl Improver {
         // Only the objects the best plan moves: the others were not needed.
         let moving = self.best.moved_objects(&self.puzzle);
         let start = self.task.start();
-        let solved =
-            solver.solve_moving(&start, &cfg, Some(&moving), deadline, &mut rng, &mut stats);
+        let stop = Stop::at(deadline);
+        let solved = solver.solve_moving(&start, &cfg, Some(&moving), &stop, &mut rng, &mut stats);
         match solved {
             Ok(steps) => {
                 let plan = to_plan(&self.puzzle, &steps);
@@ -249,8 +250,7 @@ impl Improver {
                     source: ImproveSource::Skeleton { max_depth },
                 }))
             }
-            Err(crate::lgp::SolveFailure::Timeout) => Err(()),
-            Err(_) if deadline.is_some_and(|d| Instant::now() >= d) => Err(()),
+            Err(_) if stop.stopped() => Err(()),
             Err(_) => Ok(None),
         }
     }

@@ -16,6 +16,7 @@ use rand::Rng;
 use crate::geometry::{Convex, Grasp, Mover, Vec2, World};
 use crate::puzzle::GoalRegion;
 use crate::state::State;
+use crate::stop::Stop;
 
 /// Clearance the program aims for (meters) at constraints that are inequalities: a little
 /// more than the tolerance, so that results stay feasible after rounding.
@@ -293,13 +294,14 @@ pub fn object_fits(world: &World, state: &State, object: usize, z: Vec2) -> bool
 
 /// Searches keyframes for moving `object` from configuration `state` to `place`, from up to
 /// `attempts` random initialisations; returns every feasible result found (possibly none), in
-/// the order found, and the counts.
+/// the order found, and the counts. Stops early, with what it found so far, once `stop` fires.
 pub fn keyframes(
     world: &World,
     state: &State,
     object: usize,
     place: Place,
     attempts: usize,
+    stop: &Stop,
     rng: &mut impl Rng,
 ) -> (Vec<Keyframes>, KeyframeStats) {
     let prob = Problem {
@@ -313,6 +315,9 @@ pub fn keyframes(
     let mut out = Vec::new();
     let mut stats = KeyframeStats::default();
     for _ in 0..attempts {
+        if stop.stopped() {
+            break;
+        }
         stats.attempts += 1;
         let theta = rng.random_range(0.0..std::f64::consts::TAU);
         let p0 = c + Vec2::new(theta.cos(), theta.sin()) * reach;

@@ -7,13 +7,12 @@
 //! (every object of the skeleton can be grasped, the goal object fits in the goal region), then
 //! the keyframes of the whole skeleton jointly, then the paths.
 
-use std::time::Instant;
-
 use rand::Rng;
 
 use crate::geometry::Vec2;
 use crate::keyframes::{self, Place};
 use crate::state::State;
+use crate::stop::Stop;
 use crate::subproblem::{PickPlace, SubFailure, SubSolveConfig, SubStats, Subgoal, sub_solve};
 use crate::task::Task;
 
@@ -45,8 +44,8 @@ pub enum SolveFailure {
     Keyframes,
     /// Keyframes were found but the paths failed (the last reason).
     Path(SubFailure),
-    /// The deadline passed.
-    Timeout,
+    /// The stop fired (the deadline passed, or the run was cancelled) before an answer.
+    Stopped,
 }
 
 impl std::fmt::Display for SolveFailure {
@@ -57,7 +56,7 @@ impl std::fmt::Display for SolveFailure {
             }
             SolveFailure::Keyframes => f.write_str("no skeleton has jointly feasible keyframes"),
             SolveFailure::Path(r) => write!(f, "paths failed: {r}"),
-            SolveFailure::Timeout => f.write_str("out of time"),
+            SolveFailure::Stopped => f.write_str("stopped (out of time or cancelled)"),
         }
     }
 }
@@ -109,7 +108,13 @@ impl Solver<'_> {
 
     /// Bound 1: every object of the skeleton can be touched somewhere free, and the goal object
     /// fits in the goal region (ignoring the agent).
-    fn mode_switches_alone(&self, state: &State, skeleton: &[usize], rng: &mut impl Rng) -> bool {
+    fn mode_switches_alone(
+        &self,
+        state: &State,
+        skeleton: &[usize],
+        stop: &Stop,
+        rng: &mut impl Rng,
+    ) -> bool {
         let (world, goal, goal_object) =
             (self.task.world(), self.task.goal(), self.task.goal_object());
         let goal_fits =
@@ -123,14 +128,20 @@ impl Solver<'_> {
         goal_fits
             && skeleton.iter().all(|&o| {
                 let here = Place::At(state.objects[o]);
-                !keyframes::keyframes(world, state, o, here, 4, rng)
+                !keyframes::keyframes(world, state, o, here, 4, stop, rng)
                     .0
                     .is_empty()
             })
     }
 
     /// Bound 2: keyframes for the whole skeleton, chained without paths.
-    fn keyframes_jointly(&self, state: &State, skeleton: &[usize], rng: &mut impl Rng) -> bool {
+    fn keyframes_jointly(
+        &self,
+        state: &State,
+        skeleton: &[usize],
+        stop: &Stop,
+        rng: &mut impl Rng,
+    ) -> bool {
         let mut s = state.clone();
         for (i, &o) in skeleton.iter().enumerate() {
             let (k, _) = keyframes::keyframes(
@@ -139,6 +150,7 @@ impl Solver<'_> {
                 o,
                 self.place_for(i, skeleton.len()),
                 6,
+                stop,
                 rng,
             );
             let Some(k) = k.first() else { return false };
@@ -148,16 +160,16 @@ impl Solver<'_> {
     }
 
     /// Solves P(state, g): the pick-places of the first skeleton that passes all bounds, or why
-    /// none did. Stops at `deadline`.
+    /// none did; [`SolveFailure::Stopped`] once `stop` fires, also inside a subproblem.
     pub fn solve(
         &self,
         state: &State,
         cfg: &SolveConfig,
-        deadline: Option<Instant>,
+        stop: &Stop,
         rng: &mut impl Rng,
         stats: &mut SubStats,
     ) -> Result<Vec<PickPlace>, SolveFailure> {
-        self.solve_moving(state, cfg, None, deadline, rng, stats)
+        self.solve_moving(state, cfg, None, stop, rng, stats)
     }
 
     /// [`Solver::solve`] over the skeletons that move only objects of `moving` (all objects
@@ -167,29 +179,29 @@ impl Solver<'_> {
         state: &State,
         cfg: &SolveConfig,
         moving: Option<&[usize]>,
-        deadline: Option<Instant>,
+        stop: &Stop,
         rng: &mut impl Rng,
         stats: &mut SubStats,
     ) -> Result<Vec<PickPlace>, SolveFailure> {
         let mut deepest = SolveFailure::ModeSwitch;
-        let late = || deadline.is_some_and(|d| Instant::now() >= d);
+        let late = || stop.stopped();
         let goal = self.task.goal_object();
         let allowed =
             |s: &Vec<usize>| moving.is_none_or(|m| s.iter().all(|o| *o == goal || m.contains(o)));
         let all = skeletons(state.objects.len(), goal, cfg.max_depth);
         for skeleton in all.into_iter().filter(allowed) {
             if late() {
-                return Err(SolveFailure::Timeout);
+                return Err(SolveFailure::Stopped);
             }
-            if !self.mode_switches_alone(state, &skeleton, rng) {
+            if !self.mode_switches_alone(state, &skeleton, stop, rng) {
                 continue;
             }
             deepest = deepest.max(SolveFailure::Keyframes);
             for _ in 0..cfg.attempts {
                 if late() {
-                    return Err(SolveFailure::Timeout);
+                    return Err(SolveFailure::Stopped);
                 }
-                if !self.keyframes_jointly(state, &skeleton, rng) {
+                if !self.keyframes_jointly(state, &skeleton, stop, rng) {
                     continue;
                 }
                 let mut s = state.clone();
@@ -200,11 +212,12 @@ impl Solver<'_> {
                         object: o,
                         place: self.place_for(i, skeleton.len()),
                     };
-                    match sub_solve(self.task, &s, g, self.sub, rng, stats) {
+                    match sub_solve(self.task, &s, g, self.sub, stop, rng, stats) {
                         Ok((step, next)) => {
                             steps.push(step);
                             s = next;
                         }
+                        Err(SubFailure::Stopped) => return Err(SolveFailure::Stopped),
                         Err(r) => {
                             failed = Some(r);
                             break;

@@ -43,6 +43,7 @@ pub mod render;
 pub mod search;
 pub mod seed;
 pub mod state;
+pub mod stop;
 pub mod subgoals;
 pub mod subproblem;
 pub mod task;

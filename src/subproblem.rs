@@ -7,6 +7,7 @@ use crate::geometry::{Grasp, Mover, Vec2};
 use crate::keyframes::{self, KeyframeStats, Place};
 use crate::motion::{self, CSpace, MotionConfig, MotionFailure};
 use crate::state::State;
+use crate::stop::Stop;
 use crate::task::Task;
 
 /// Settings of `sub_solve`.
@@ -50,6 +51,8 @@ pub enum SubFailure {
     NoPathToGrasp,
     /// The object can be grasped, but not carried to the place.
     NoCarryPath,
+    /// The stop fired first: not a result about the subproblem, never recorded as one.
+    Stopped,
 }
 
 impl std::fmt::Display for SubFailure {
@@ -59,6 +62,7 @@ impl std::fmt::Display for SubFailure {
             SubFailure::NoFeasibleKeyframe => "no feasible grasp and place keyframes",
             SubFailure::NoPathToGrasp => "no path for the agent to a feasible grasp",
             SubFailure::NoCarryPath => "no path to carry the object to the place",
+            SubFailure::Stopped => "stopped before it was decided",
         })
     }
 }
@@ -80,27 +84,30 @@ pub struct Subgoal {
 }
 
 /// Solves P~(state, g): pick `g.object`, place it at `g.place`. On success returns the
-/// pick-place and the configuration it ends in.
+/// pick-place and the configuration it ends in; [`SubFailure::Stopped`] once `stop` fires.
 pub fn sub_solve(
     task: &Task,
     state: &State,
     g: Subgoal,
     cfg: &SubSolveConfig,
+    stop: &Stop,
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
     let free = CSpace::new(task.world(), &state.objects, Mover::Free);
-    sub_solve_in(task, &free, state, g, cfg, rng, stats)
+    sub_solve_in(task, &free, state, g, cfg, stop, rng, stats)
 }
 
 /// [`sub_solve`] with the free agent's C-space of `state` built beforehand: several subproblems
 /// from one configuration share it.
+#[allow(clippy::too_many_arguments)]
 pub fn sub_solve_in(
     task: &Task,
     free: &CSpace,
     state: &State,
     g: Subgoal,
     cfg: &SubSolveConfig,
+    stop: &Stop,
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
@@ -111,7 +118,8 @@ pub fn sub_solve_in(
     {
         return Err(SubFailure::PlaceBlocked);
     }
-    let (found, ks) = keyframes::keyframes(world, state, object, place, cfg.keyframe_attempts, rng);
+    let attempts = cfg.keyframe_attempts;
+    let (found, ks) = keyframes::keyframes(world, state, object, place, attempts, stop, rng);
     stats.keyframes.attempts += ks.attempts;
     stats.keyframes.feasible += ks.feasible;
     // Distinct grasps only: many initialisations converge to the same one.
@@ -124,24 +132,35 @@ pub fn sub_solve_in(
             distinct.push(k);
         }
     }
+    if stop.stopped() {
+        return Err(SubFailure::Stopped);
+    }
     if distinct.is_empty() {
         return Err(SubFailure::NoFeasibleKeyframe);
     }
     let mut worst = SubFailure::NoFeasibleKeyframe;
     for k in distinct.into_iter().take(cfg.max_grasps) {
         stats.motion_queries += 1;
-        let approach =
-            match motion::plan_in(free, Mover::Free, state.agent, k.pick, &cfg.motion, rng) {
-                Ok(p) => p,
-                Err(_) => {
-                    worst = worst.max(SubFailure::NoPathToGrasp);
-                    continue;
-                }
-            };
+        let approach = match motion::plan_in(
+            free,
+            Mover::Free,
+            state.agent,
+            k.pick,
+            &cfg.motion,
+            stop,
+            rng,
+        ) {
+            Ok(p) => p,
+            Err(MotionFailure::Stopped) => return Err(SubFailure::Stopped),
+            Err(_) => {
+                worst = worst.max(SubFailure::NoPathToGrasp);
+                continue;
+            }
+        };
         stats.motion_queries += 1;
         let mover = Mover::Carry(k.grasp);
         let carry_cs = CSpace::new(world, &state.objects, mover);
-        match motion::plan_in(&carry_cs, mover, k.pick, k.place, &cfg.motion, rng) {
+        match motion::plan_in(&carry_cs, mover, k.pick, k.place, &cfg.motion, stop, rng) {
             Ok(carry) => {
                 let next = state.with_moved(object, k.object_at, k.place);
                 return Ok((
@@ -153,6 +172,7 @@ pub fn sub_solve_in(
                     next,
                 ));
             }
+            Err(MotionFailure::Stopped) => return Err(SubFailure::Stopped),
             Err(
                 MotionFailure::StartInCollision
                 | MotionFailure::GoalInCollision

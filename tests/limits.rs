@@ -6,6 +6,10 @@ mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use rand::SeedableRng;
 
 use subgoal::limits::{MAX_FRAMES, MAX_INCLUDE_DEPTH, MAX_INCLUDED_FILES, MAX_PLAN_POINTS};
 use subgoal::plan::Plan;
@@ -353,4 +357,144 @@ fn the_search_stops_at_its_cap_of_configurations() {
         "0",
     ]);
     assert_eq!(code, 2, "{stderr}");
+}
+
+fn split_hall() -> subgoal::puzzle::Puzzle {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/split-hall.toml");
+    puzzle::load(&p).expect("loads").puzzle
+}
+
+#[test]
+fn a_stopped_motion_query_says_stopped_not_no_path() {
+    use subgoal::geometry::{Mover, Vec2, World};
+    use subgoal::motion::{self, MotionConfig, MotionFailure, Planner};
+    use subgoal::stop::Stop;
+
+    let p = split_hall();
+    let w = World::new(&p);
+    let objects: Vec<Vec2> = p.objects.iter().map(|o| Vec2::from(o.shape.center)).collect();
+    // From the west half to the east half: there is no path, and finding that out searches the
+    // whole west half.
+    let (from, to) = (Vec2::new(-6.0, 0.0), Vec2::new(6.0, 0.0));
+    let raised = Arc::new(AtomicBool::new(true));
+    for planner in [Planner::Lattice, Planner::RrtConnect] {
+        let cfg = MotionConfig {
+            planner,
+            ..MotionConfig::default()
+        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+        let plan = |stop: &Stop, rng: &mut rand_chacha::ChaCha8Rng| {
+            motion::plan(&w, &objects, Mover::Free, from, to, &cfg, stop, rng)
+        };
+        let cancelled = Stop::never().with_cancel(raised.clone());
+        assert_eq!(
+            plan(&cancelled, &mut rng),
+            Err(MotionFailure::Stopped),
+            "{planner:?}"
+        );
+        let past = Stop::at(Some(std::time::Instant::now()));
+        assert_eq!(
+            plan(&past, &mut rng),
+            Err(MotionFailure::Stopped),
+            "{planner:?}"
+        );
+        assert_eq!(
+            plan(&Stop::never(), &mut rng),
+            Err(MotionFailure::NoPath),
+            "{planner:?}"
+        );
+        // A query the stop does not cut short still answers.
+        let near = Vec2::new(-3.0, 5.0);
+        assert!(
+            motion::plan(
+                &w,
+                &objects,
+                Mover::Free,
+                from,
+                near,
+                &cfg,
+                &cancelled,
+                &mut rng
+            )
+            .is_ok_and(|path| path.len() == 2),
+            "{planner:?}: a straight line needs no search"
+        );
+        // Around the cube: a path exists, but only a search finds it, and the stop ends the
+        // search before it does.
+        let (below, above) = (Vec2::new(-5.0, -2.0), Vec2::new(-5.0, 2.0));
+        let around = |stop: &Stop, rng: &mut rand_chacha::ChaCha8Rng| {
+            motion::plan(&w, &objects, Mover::Free, below, above, &cfg, stop, rng)
+        };
+        assert_eq!(
+            around(&cancelled, &mut rng),
+            Err(MotionFailure::Stopped),
+            "{planner:?}"
+        );
+        assert!(
+            around(&Stop::never(), &mut rng).is_ok(),
+            "{planner:?}: unstopped, the search goes around the cube"
+        );
+    }
+}
+
+/// Steps the split hall once with `stop`; the step must end without a verdict on the work it
+/// cut short (the first step, unstopped, decides the original problem from x0 after a full
+/// search of half the hall).
+fn step_is_cut_short(stop: subgoal::stop::Stop) {
+    let cfg = SearchConfig::default();
+    let mut s = ForwardSearch::new(split_hall(), cfg, 0);
+    s.set_stop(stop);
+    let events = s.step();
+    assert_eq!(*s.status(), Status::Running);
+    assert!(
+        events.iter().all(|e| !matches!(
+            e,
+            SearchEvent::SolveTried { .. }
+                | SearchEvent::SubproblemFailed { .. }
+                | SearchEvent::Unreachable { .. }
+        )),
+        "a cut-short query was recorded: {events:?}"
+    );
+    // The subproblem gave up at the stop, within its first grasp (an approach and a carry):
+    // had it taken the stopped carry for a failure, it would have gone on to its other grasps.
+    // (That the stop cuts the query itself short is the motion test above.)
+    let queries = s.counts().sub.motion_queries;
+    assert!(queries <= 2, "{queries} motion queries before the stop");
+}
+
+#[test]
+fn a_deadline_or_a_cancel_ends_a_step_inside_its_first_query() {
+    use subgoal::stop::Stop;
+    let soon = std::time::Instant::now() + std::time::Duration::from_millis(50);
+    step_is_cut_short(Stop::at(Some(soon)));
+    // A cancel raised by another thread while the step runs (the editor's Reset, Ctrl-C).
+    let flag = Arc::new(AtomicBool::new(false));
+    let raise = {
+        let flag = flag.clone();
+        std::thread::spawn(move || {
+            std::thread::sleep(std::time::Duration::from_millis(50));
+            flag.store(true, Ordering::Relaxed);
+        })
+    };
+    step_is_cut_short(Stop::never().with_cancel(flag));
+    raise.join().expect("joins");
+
+    // The CLI: the timeout ends the run, reported as such, with no verdict on the original
+    // problem (which the cut-short first solve never reached).
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/split-hall.toml");
+    let out = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args([
+            "solve",
+            p.to_str().expect("utf-8"),
+            "--timeout",
+            "0.2",
+            "-v",
+        ])
+        .output()
+        .expect("runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stdout}{stderr}");
+    assert!(stdout.contains("ran out of time (0.2 s)"), "{stdout}");
+    assert!(!stderr.contains("original problem failed"), "{stderr}");
 }

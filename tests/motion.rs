@@ -46,6 +46,7 @@ fn lattice_takes_the_agent_through_the_keyhole() {
         Vec2::from(p.agent.start),
         goal,
         &MotionConfig::default(),
+        &subgoal::stop::Stop::never(),
         &mut rng,
     )
     .expect("path");
@@ -77,6 +78,7 @@ fn lattice_carries_the_cube_level_through_the_keyhole() {
         agent,
         goal,
         &MotionConfig::default(),
+        &subgoal::stop::Stop::never(),
         &mut rng,
     )
     .expect("path");
@@ -110,6 +112,7 @@ fn unreachable_goal_is_reported_not_hung() {
         agent,
         Vec2::new(1.5, 1.5),
         &MotionConfig::default(),
+        &subgoal::stop::Stop::never(),
         &mut rng,
     );
     assert_eq!(r, Err(motion::MotionFailure::NoPath));
@@ -133,7 +136,16 @@ fn benchmark_maze_agent_paths_validate_with_both_planners() {
             ..MotionConfig::default()
         };
         let mut rng = ChaCha8Rng::seed_from_u64(4);
-        if let Ok(path) = motion::plan(&w, &os, Mover::Free, start, goal, &cfg, &mut rng) {
+        if let Ok(path) = motion::plan(
+            &w,
+            &os,
+            Mover::Free,
+            start,
+            goal,
+            &cfg,
+            &subgoal::stop::Stop::never(),
+            &mut rng,
+        ) {
             validate_motion(&p, &as_plan(&path, None))
                 .unwrap_or_else(|e| panic!("{planner:?}: {e}"));
         } else {

@@ -88,8 +88,16 @@ fn a_carry_there_and_back_is_removed() {
             object: cube,
             place,
         };
-        let (pp, next) =
-            sub_solve(&task, &state, g, &cfg, &mut rng, &mut stats).expect("the carry plans");
+        let (pp, next) = sub_solve(
+            &task,
+            &state,
+            g,
+            &cfg,
+            &subgoal::stop::Stop::never(),
+            &mut rng,
+            &mut stats,
+        )
+        .expect("the carry plans");
         steps.push(pp);
         state = next;
     }

@@ -29,6 +29,7 @@ fn free_cube_to_the_goal_in_one_pick_place() {
             place: Place::InRegion(p.goal),
         },
         &SubSolveConfig::default(),
+        &subgoal::stop::Stop::never(),
         &mut rng,
         &mut stats,
     )
@@ -57,6 +58,7 @@ fn a_blocked_place_fails_with_the_reason() {
             place: Place::At(x0.objects[0]),
         },
         &SubSolveConfig::default(),
+        &subgoal::stop::Stop::never(),
         &mut rng,
         &mut stats,
     );
@@ -70,6 +72,7 @@ fn a_blocked_place_fails_with_the_reason() {
             place: Place::InRegion(p.goal),
         },
         &SubSolveConfig::default(),
+        &subgoal::stop::Stop::never(),
         &mut rng,
         &mut stats,
     );

@@ -1,5 +1,5 @@
-//! Ctrl-C: a long `solve` stops at the end of the current iteration instead of dying, so that
-//! its recording is finished and its file complete.
+//! Ctrl-C: a long `solve` stops within milliseconds (the search polls the flag inside its
+//! queries) instead of dying, so that its recording is finished and its file complete.
 
 use std::sync::Arc;
 use std::sync::OnceLock;
@@ -19,7 +19,7 @@ pub fn flag() -> Arc<AtomicBool> {
             if g.swap(true, Ordering::Relaxed) {
                 std::process::exit(i32::from(EXIT_INTERRUPTED));
             }
-            eprintln!("stopping after this iteration (Ctrl-C again to quit now)");
+            eprintln!("stopping (Ctrl-C again to quit now)");
         });
         f
     })

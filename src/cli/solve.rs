@@ -8,6 +8,7 @@ use subgoal::motion::Planner;
 use subgoal::optimize::Quality;
 use subgoal::plan::{Plan, Segment, validate};
 use subgoal::search::{ForwardSearch, Method, SearchConfig, Status};
+use subgoal::stop::Stop;
 
 /// Solve a puzzle (.toml or .g) and print the plan as actions.
 ///
@@ -137,8 +138,9 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let names: Vec<String> = p.objects.iter().map(|o| o.name.clone()).collect();
     let mut recorder = super::recording::start(args.rerun.as_deref(), &p, Some(method))?;
     let deadline = t0 + Duration::from_secs_f64(args.timeout);
-    search.set_deadline(Some(deadline));
     let interrupted = super::interrupt::flag();
+    // Polled inside every query: the timeout and Ctrl-C take effect within milliseconds.
+    search.set_stop(Stop::at(Some(deadline)).with_cancel(interrupted.clone()));
     while *search.status() == Status::Running
         && Instant::now() < deadline
         && !interrupted.load(std::sync::atomic::Ordering::Relaxed)

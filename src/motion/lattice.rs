@@ -15,6 +15,7 @@ use rustc_hash::FxHashMap;
 use super::cspace::{CSpace, PLAN_MARGIN};
 use super::shortcut::shortcut;
 use crate::geometry::Vec2;
+use crate::stop::{Poll, Stop};
 
 /// Offsets of the 8 neighbours of a grid cell.
 pub const NEIGHBOURS_8: [(i32, i32); 8] = [
@@ -86,6 +87,8 @@ struct Search<'a> {
     goal: Vec2,
     /// Node -> clearance (meters), or NaN when outside the limits.
     clearance: FxHashMap<(u8, i32, i32), f64>,
+    /// Polled once per expansion or flood step.
+    poll: Poll<'a>,
 }
 
 impl Search<'_> {
@@ -178,7 +181,7 @@ fn goal_enclosed(
     let mut visited = 0usize;
     while let Some((k, i, j)) = queue.pop_front() {
         visited += 1;
-        if visited > budget {
+        if visited > budget || s.poll.stopped() {
             return false;
         }
         let here = s.pos(Node::Grid(k, i, j));
@@ -202,13 +205,14 @@ fn goal_enclosed(
 
 /// A collision-free polyline from `start` to `goal` on lattices of `cfg.step` with the given
 /// origins (at least the world origin), shortcut; `None` when the search exhausts the reachable
-/// lattice or the expansion budget. `start` and `goal` must be free.
+/// lattice or the expansion budget, or `stop` fires. `start` and `goal` must be free.
 pub fn lattice_path(
     cs: &CSpace,
     start: Vec2,
     goal: Vec2,
     origins: &[Vec2],
     cfg: &LatticeConfig,
+    stop: &Stop,
 ) -> Option<Vec<Vec2>> {
     if cs.segment_free(start, goal) {
         return Some(vec![start, goal]);
@@ -229,6 +233,7 @@ pub fn lattice_path(
         start,
         goal,
         clearance: FxHashMap::default(),
+        poll: stop.poll(),
     };
 
     // Lattice nodes that see the goal.
@@ -341,6 +346,9 @@ fn astar(
             return Ok(Some(shortcut(cs, &path)));
         }
         expansions += 1;
+        if s.poll.stopped() {
+            return Ok(None);
+        }
         if expansions > budget {
             return Err(BudgetHit);
         }

@@ -20,6 +20,7 @@ pub use shortcut::{length, shortcut};
 use rand::Rng;
 
 use crate::geometry::{Mover, Vec2, World};
+use crate::stop::Stop;
 
 /// Which motion planner to use; named `lattice` and `rrt` on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
@@ -49,6 +50,8 @@ pub enum MotionFailure {
     GoalInCollision,
     /// The planner found no path within its budget.
     NoPath,
+    /// The stop fired before the planner finished.
+    Stopped,
 }
 
 impl std::fmt::Display for MotionFailure {
@@ -57,6 +60,7 @@ impl std::fmt::Display for MotionFailure {
             MotionFailure::StartInCollision => "the start is in collision",
             MotionFailure::GoalInCollision => "the goal is in collision",
             MotionFailure::NoPath => "no path found within the budget",
+            MotionFailure::Stopped => "stopped before a path was found",
         })
     }
 }
@@ -81,7 +85,9 @@ fn sample_bounds(cs: &CSpace) -> [f64; 4] {
 }
 
 /// A collision-free path for `mover` from `start` to `goal` (agent positions), with the objects
-/// at `objects`; the path starts at `start` and ends at `goal`.
+/// at `objects`; the path starts at `start` and ends at `goal`. [`MotionFailure::Stopped`]
+/// when `stop` fired before the planner finished.
+#[allow(clippy::too_many_arguments)]
 pub fn plan(
     world: &World,
     objects: &[Vec2],
@@ -89,10 +95,11 @@ pub fn plan(
     start: Vec2,
     goal: Vec2,
     cfg: &MotionConfig,
+    stop: &Stop,
     rng: &mut impl Rng,
 ) -> Result<Vec<Vec2>, MotionFailure> {
     let cs = CSpace::new(world, objects, mover);
-    plan_in(&cs, mover, start, goal, cfg, rng)
+    plan_in(&cs, mover, start, goal, cfg, stop, rng)
 }
 
 /// [`plan`] on a C-space built beforehand (reuse it for several queries of one mover).
@@ -102,6 +109,7 @@ pub fn plan_in(
     start: Vec2,
     goal: Vec2,
     cfg: &MotionConfig,
+    stop: &Stop,
     rng: &mut impl Rng,
 ) -> Result<Vec<Vec2>, MotionFailure> {
     if !cs.is_free(start) {
@@ -117,9 +125,13 @@ pub fn plan_in(
                 // Put the carried object's center on lattice points too.
                 origins.push(-g.offset);
             }
-            lattice_path(cs, start, goal, &origins, &cfg.lattice)
+            lattice_path(cs, start, goal, &origins, &cfg.lattice, stop)
         }
-        Planner::RrtConnect => rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, rng),
+        Planner::RrtConnect => rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, stop, rng),
     };
-    path.ok_or(MotionFailure::NoPath)
+    match path {
+        Some(p) => Ok(p),
+        None if stop.stopped() => Err(MotionFailure::Stopped),
+        None => Err(MotionFailure::NoPath),
+    }
 }

@@ -6,6 +6,7 @@ use rand::Rng;
 use super::cspace::CSpace;
 use super::shortcut::shortcut;
 use crate::geometry::Vec2;
+use crate::stop::Stop;
 
 /// Settings of RRT-Connect.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -92,14 +93,15 @@ fn extend(cs: &CSpace, t: &mut Tree, q: Vec2, step: f64) -> Extend {
     }
 }
 
-/// A free polyline from `start` to `goal`, shortcut, or `None` after `cfg.max_iterations`.
-/// Samples are drawn uniformly in `bounds` `[x_min, x_max, y_min, y_max]`.
+/// A free polyline from `start` to `goal`, shortcut, or `None` after `cfg.max_iterations` or
+/// once `stop` fires. Samples are drawn uniformly in `bounds` `[x_min, x_max, y_min, y_max]`.
 pub fn rrt_connect(
     cs: &CSpace,
     start: Vec2,
     goal: Vec2,
     bounds: [f64; 4],
     cfg: &RrtConfig,
+    stop: &Stop,
     rng: &mut impl Rng,
 ) -> Option<Vec<Vec2>> {
     if cs.segment_free(start, goal) {
@@ -109,7 +111,11 @@ pub fn rrt_connect(
     let mut b = Tree::new(goal);
     let mut a_is_start = true;
     let [x0, x1, y0, y1] = bounds;
+    let mut poll = stop.poll();
     for _ in 0..cfg.max_iterations {
+        if poll.stopped() {
+            return None;
+        }
         let q = Vec2::new(rng.random_range(x0..=x1), rng.random_range(y0..=y1));
         if let Extend::Advanced(i) | Extend::Reached(i) = extend(cs, &mut a, q, cfg.step) {
             let target = a.nodes[i];

@@ -35,6 +35,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::plan::{Plan, validate};
+use crate::stop::Stop;
 use crate::subproblem::{SubSolveConfig, SubStats, to_plan};
 use crate::task::Task;
 use skeleton::Realised;
@@ -139,14 +140,15 @@ struct Optimizer<'a> {
     best: Realised,
     quality: Quality,
     plan: Plan,
-    deadline: Option<Instant>,
+    /// The deadline, polled also inside the optimizer's queries.
+    stop: Stop,
     candidates: usize,
     stats: SubStats,
 }
 
 impl Optimizer<'_> {
     fn late(&self) -> bool {
-        self.deadline.is_some_and(|d| Instant::now() >= d)
+        self.stop.stopped()
     }
 
     /// Realises `steps` after the best plan's first `k` carries and offers the result; returns
@@ -158,6 +160,7 @@ impl Optimizer<'_> {
             prefix,
             steps,
             &self.cfg.sub,
+            &self.stop,
             &mut self.rng,
             &mut self.stats,
         );
@@ -222,7 +225,7 @@ pub fn optimize(
         best,
         quality: raw,
         plan: plan.clone(),
-        deadline,
+        stop: Stop::at(deadline),
         candidates: 0,
         stats: SubStats::default(),
     };

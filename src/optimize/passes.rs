@@ -171,6 +171,7 @@ fn distinct_keyframes(
         object,
         place,
         opt.cfg.regrasp_attempts,
+        &opt.stop,
         &mut opt.rng,
     );
     opt.stats.keyframes.attempts += ks.attempts;
@@ -201,6 +202,7 @@ fn next_approach(opt: &mut Optimizer<'_>, k: usize, agent: Vec2) -> Option<Optio
         agent,
         pick,
         &opt.cfg.sub.motion,
+        &opt.stop,
         &mut opt.rng,
     )
     .ok()
@@ -259,6 +261,7 @@ pub(super) fn regrasp(opt: &mut Optimizer<'_>) -> usize {
                 f.object_at,
                 f.grasp.offset,
                 &opt.cfg.sub,
+                &opt.stop,
                 &mut opt.rng,
                 &mut opt.stats,
             ) else {

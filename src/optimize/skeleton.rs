@@ -13,6 +13,7 @@ use crate::keyframes::{self, Place};
 use crate::motion::{self, CSpace};
 use crate::plan::{Plan, Segment};
 use crate::state::State;
+use crate::stop::Stop;
 use crate::subproblem::{PickPlace, SubSolveConfig, SubStats, Subgoal, sub_solve};
 use crate::task::Task;
 
@@ -115,12 +116,13 @@ pub fn realise(
     mut from: Realised,
     steps: &[Step],
     cfg: &SubSolveConfig,
+    stop: &Stop,
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Option<Realised> {
     for &step in steps {
         let state = from.states.last()?;
-        let (pp, next) = realise_step(task, state, step, cfg, rng, stats)?;
+        let (pp, next) = realise_step(task, state, step, cfg, stop, rng, stats)?;
         from.steps.push(pp);
         from.states.push(next);
     }
@@ -134,6 +136,7 @@ pub fn realise_step(
     state: &State,
     step: Step,
     cfg: &SubSolveConfig,
+    stop: &Stop,
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Option<(PickPlace, State)> {
@@ -153,7 +156,8 @@ pub fn realise_step(
             Place::Anywhere(_) => None,
         };
         if let Some(z) = z
-            && let Some(done) = with_grasp(task, state, step.object, z, offset, cfg, rng, stats)
+            && let Some(done) =
+                with_grasp(task, state, step.object, z, offset, cfg, stop, rng, stats)
         {
             return Some(done);
         }
@@ -162,7 +166,7 @@ pub fn realise_step(
         object: step.object,
         place: step.place,
     };
-    sub_solve(task, state, g, cfg, rng, stats).ok()
+    sub_solve(task, state, g, cfg, stop, rng, stats).ok()
 }
 
 /// Object `object` carried to `place` with the given grasp offset: the approach to
@@ -176,6 +180,7 @@ pub fn with_grasp(
     place: Vec2,
     offset: Vec2,
     cfg: &SubSolveConfig,
+    stop: &Stop,
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Option<(PickPlace, State)> {
@@ -191,13 +196,14 @@ pub fn with_grasp(
         state.agent,
         pick,
         &cfg.motion,
+        stop,
         rng,
     )
     .ok()?;
     stats.motion_queries += 1;
     let mover = Mover::Carry(grasp);
     let cs = CSpace::new(world, &state.objects, mover);
-    let carry = motion::plan_in(&cs, mover, pick, at, &cfg.motion, rng).ok()?;
+    let carry = motion::plan_in(&cs, mover, pick, at, &cfg.motion, stop, rng).ok()?;
     let next = state.with_moved(object, place, at);
     Some((
         PickPlace {

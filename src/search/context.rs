@@ -15,6 +15,7 @@ use crate::geometry::{Mover, Vec2};
 use crate::lgp::Solver;
 use crate::motion::{CSpace, LatticeConfig, lattice_path};
 use crate::state::State;
+use crate::stop::Stop;
 use crate::subgoals;
 use crate::task::Task;
 
@@ -34,8 +35,8 @@ impl Context {
     }
 
     /// `reachable(x, o)`: a lattice path for the agent to the object (the object itself left
-    /// out of the obstacles) within the step budget.
-    pub fn reachable(&self, x: &State, o: usize) -> bool {
+    /// out of the obstacles) within the step budget; `false` also when `stop` fires.
+    pub fn reachable(&self, x: &State, o: usize, stop: &Stop) -> bool {
         let world = self.task.world();
         let cs = CSpace::ignoring(world, &x.objects, Mover::Free, Some(o));
         let c = x.objects[o];
@@ -57,7 +58,8 @@ impl Context {
             max_expansions: self.cfg.reach_budget,
             ..self.cfg.sub.motion.lattice
         };
-        cs.is_free(x.agent) && lattice_path(&cs, x.agent, target, &[Vec2::ZERO], &cfg).is_some()
+        cs.is_free(x.agent)
+            && lattice_path(&cs, x.agent, target, &[Vec2::ZERO], &cfg, stop).is_some()
     }
 
     /// `propose_subgoals(x, o)`: the raw candidates of the configured method, and the kept ones

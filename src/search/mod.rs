@@ -28,11 +28,13 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::geometry::{Mover, Vec2};
 use crate::keyframes::Place;
+use crate::lgp::SolveFailure;
 use crate::motion::CSpace;
 use crate::plan::{Plan, validate};
 use crate::puzzle::Puzzle;
 use crate::state::State;
-use crate::subproblem::{PickPlace, SubStats, Subgoal, sub_solve_in, to_plan};
+use crate::stop::Stop;
+use crate::subproblem::{PickPlace, SubFailure, SubStats, Subgoal, sub_solve_in, to_plan};
 use crate::task::Task;
 use context::Context;
 use tree::Tree;
@@ -92,7 +94,7 @@ pub struct ForwardSearch {
     tree: Tree,
     status: Status,
     counts: Counts,
-    deadline: Option<Instant>,
+    stop: Stop,
 }
 
 impl ForwardSearch {
@@ -121,14 +123,26 @@ impl ForwardSearch {
             tree,
             status,
             counts: Counts::default(),
-            deadline: None,
+            stop: Stop::never(),
         }
     }
 
-    /// Stop work inside a step once this instant has passed; [`ForwardSearch::step`] then returns
-    /// early and the search stays [`Status::Running`].
+    /// Stop work inside a step once this instant has passed (the cancel flag, if any, kept);
+    /// [`ForwardSearch::step`] then returns early and the search stays [`Status::Running`].
     pub fn set_deadline(&mut self, deadline: Option<Instant>) {
-        self.deadline = deadline;
+        self.stop = self.stop.with_deadline(deadline);
+    }
+
+    /// Stop work inside a step once `stop` fires, even inside one motion or keyframe query;
+    /// the step then returns early, records nothing about the work it cut short, and the
+    /// search stays [`Status::Running`].
+    pub fn set_stop(&mut self, stop: Stop) {
+        self.stop = stop;
+    }
+
+    /// The stop the search's steps poll.
+    pub fn stop(&self) -> &Stop {
+        &self.stop
     }
 
     pub fn status(&self) -> &Status {
@@ -157,7 +171,7 @@ impl ForwardSearch {
     }
 
     fn late(&self) -> bool {
-        self.deadline.is_some_and(|d| Instant::now() >= d)
+        self.stop.stopped()
     }
 
     /// Whether the list L is full: then the search ends [`Status::Capped`] (reported once).
@@ -229,10 +243,13 @@ impl ForwardSearch {
         let result = self.ctx.solver().solve(
             &x,
             &self.ctx.cfg.inner,
-            self.deadline,
+            &self.stop,
             &mut self.rng,
             &mut self.counts.sub,
         );
+        if result == Err(SolveFailure::Stopped) {
+            return events;
+        }
         events.push(SearchEvent::SolveTried {
             node,
             result: result.as_ref().map(|_| ()).map_err(|r| *r),
@@ -267,7 +284,10 @@ impl ForwardSearch {
         events: &mut Vec<SearchEvent>,
     ) {
         let ctx = &self.ctx;
-        if !ctx.reachable(x, o) {
+        if !ctx.reachable(x, o, &self.stop) {
+            if self.stop.stopped() {
+                return;
+            }
             events.push(SearchEvent::Unreachable { node, object: o });
             return;
         }
@@ -295,11 +315,13 @@ impl ForwardSearch {
                 x,
                 g,
                 &ctx.cfg.sub,
+                &self.stop,
                 &mut self.rng,
                 &mut self.counts.sub,
             );
             let (step, next) = match solved {
                 Ok(s) => s,
+                Err(SubFailure::Stopped) => break,
                 Err(reason) => {
                     let failure = Failure {
                         object: o,
@@ -361,10 +383,13 @@ impl ForwardSearch {
         let result = self.ctx.solver().solve(
             &x,
             &self.ctx.cfg.mbts,
-            self.deadline,
+            &self.stop,
             &mut rng,
             &mut self.counts.sub,
         );
+        if result == Err(SolveFailure::Stopped) {
+            return;
+        }
         events.push(SearchEvent::SolveTried {
             node: 0,
             result: result.as_ref().map(|_| ()).map_err(|r| *r),
