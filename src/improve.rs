@@ -29,7 +29,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::lgp::{SolveConfig, Solver};
-use crate::optimize::{OptimizeConfig, Quality, optimize};
+use crate::optimize::{OptimizeConfig, Quality, optimize_until};
 use crate::plan::{Plan, validate};
 use crate::puzzle::Puzzle;
 use crate::search::{ForwardSearch, ImproveSource, Improvement, SearchConfig, SearchEvent, Status};
@@ -61,6 +61,8 @@ pub struct Improver {
     /// The round of the next bounded skeleton round, and the gap after it if it fails.
     next_skeleton: usize,
     skeleton_gap: usize,
+    /// The cancel flag and pause gate every round polls (its deadline unused).
+    stop: Stop,
 }
 
 /// What one round produced: a validated, optimized plan and where it came from.
@@ -85,7 +87,14 @@ impl Improver {
             improvements: 0,
             next_skeleton: 1,
             skeleton_gap: SKELETON_GAP,
+            stop: Stop::never(),
         }
+    }
+
+    /// Rounds also stop when `stop` is cancelled, and hold while its gate is paused; its
+    /// deadline is replaced by each round's.
+    pub fn set_stop(&mut self, stop: Stop) {
+        self.stop = stop;
     }
 
     /// The best plan so far; it has passed the validator.
@@ -200,7 +209,13 @@ impl Improver {
     /// Optimizes a round's plan; `Err` if the deadline cut the optimizer short.
     fn optimized(&mut self, plan: &Plan, seed: u64, deadline: Option<Instant>) -> Result<Plan, ()> {
         let cfg = OptimizeConfig::with_sub(self.cfg.sub);
-        let o = optimize(&self.task, plan, &cfg, seed, deadline);
+        let o = optimize_until(
+            &self.task,
+            plan,
+            &cfg,
+            seed,
+            &self.stop.with_deadline(deadline),
+        );
         if o.cut_short { Err(()) } else { Ok(o.plan) }
     }
 
@@ -208,6 +223,7 @@ impl Improver {
     /// search ended without a plan.
     fn restart_round(&mut self, seed: u64, deadline: Option<Instant>) -> Result<Option<Found>, ()> {
         let mut search = ForwardSearch::new(self.puzzle.clone(), self.cfg.clone(), seed);
+        search.set_stop(self.stop.clone());
         let status = search.run(deadline, |_| {}).clone();
         match status {
             Status::Solved(plan) => Ok(Some(Found {
@@ -240,7 +256,7 @@ impl Improver {
         // Only the objects the best plan moves: the others were not needed.
         let moving = self.best.moved_objects(&self.puzzle);
         let start = self.task.start();
-        let stop = Stop::at(deadline);
+        let stop = self.stop.with_deadline(deadline);
         let solved = solver.solve_moving(&start, &cfg, Some(&moving), &stop, &mut rng, &mut stats);
         match solved {
             Ok(steps) => {

@@ -372,7 +372,11 @@ fn a_stopped_motion_query_says_stopped_not_no_path() {
 
     let p = split_hall();
     let w = World::new(&p);
-    let objects: Vec<Vec2> = p.objects.iter().map(|o| Vec2::from(o.shape.center)).collect();
+    let objects: Vec<Vec2> = p
+        .objects
+        .iter()
+        .map(|o| Vec2::from(o.shape.center))
+        .collect();
     // From the west half to the east half: there is no path, and finding that out searches the
     // whole west half.
     let (from, to) = (Vec2::new(-6.0, 0.0), Vec2::new(6.0, 0.0));

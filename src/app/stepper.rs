@@ -8,6 +8,8 @@
 //! runs the anytime improvement ([`crate::improve`]) on the worker, one round at a time, until
 //! its budget is used or Pause; each better plan replaces the one shown.
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 use std::time::{Duration, Instant};
 
@@ -18,6 +20,7 @@ use crate::puzzle::Puzzle;
 use crate::search::{
     Counts, Failure, ForwardSearch, Node, Proposal, SearchConfig, SearchEvent, Status,
 };
+use crate::stop::{PauseGate, Stop};
 
 /// Lines of the event log kept in the UI.
 pub const LOG_LINES: usize = 2000;
@@ -97,6 +100,24 @@ pub struct Stepper {
     sent: u64,
     acked: u64,
     names: Vec<String>,
+    /// Raised when the stepper is dropped (Reset, a new search, closing the editor): the
+    /// worker's search polls it inside its queries and stops within milliseconds instead of
+    /// finishing an iteration nobody will see.
+    cancel: Arc<AtomicBool>,
+    /// Engaged by Pause: the worker holds at its next poll, inside an iteration if it is in
+    /// one, and goes on unchanged when Step, Run or Improve open it again.
+    gate: Arc<PauseGate>,
+    /// The worker thread. The UI never joins it (it does not wait for the worker); the tests
+    /// do, to see that a dropped stepper's worker ends.
+    #[cfg_attr(not(test), allow(dead_code))]
+    worker: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Drop for Stepper {
+    fn drop(&mut self) {
+        self.cancel.store(true, Ordering::Relaxed);
+        self.gate.wake();
+    }
 }
 
 impl Stepper {
@@ -110,10 +131,17 @@ impl Stepper {
     ) -> Self {
         let (tx, cmd_rx) = mpsc::channel();
         let (up_tx, rx) = mpsc::channel();
-        let search = ForwardSearch::new(puzzle.clone(), config.clone(), seed);
-        std::thread::Builder::new()
+        let mut search = ForwardSearch::new(puzzle.clone(), config.clone(), seed);
+        let cancel = Arc::new(AtomicBool::new(false));
+        let gate = Arc::new(PauseGate::default());
+        let stop = Stop::never()
+            .with_cancel(cancel.clone())
+            .with_gate(gate.clone());
+        search.set_stop(stop);
+        let worker_gate = gate.clone();
+        let handle = std::thread::Builder::new()
             .name("subgoal search".into())
-            .spawn(move || worker(search, seed, cmd_rx, up_tx, ctx))
+            .spawn(move || worker(search, seed, cmd_rx, up_tx, ctx, worker_gate))
             .expect("the search thread starts");
         Self {
             tx,
@@ -138,11 +166,20 @@ impl Stepper {
             running: false,
             sent: 0,
             acked: 0,
+            cancel,
+            gate,
+            worker: Some(handle),
         }
     }
 
-    /// One iteration of Alg. 1.
+    /// One iteration of Alg. 1; when paused inside an iteration, the rest of that iteration.
     pub fn step(&mut self) {
+        if self.gate.is_holding() {
+            // The Pause sent before stops the worker once this iteration ends.
+            self.gate.resume();
+            return;
+        }
+        self.gate.resume();
         if self.status == Status::Running && self.tx.send(Command::Step).is_ok() {
             self.sent += 1;
         }
@@ -150,6 +187,7 @@ impl Stepper {
 
     /// Iterations one after another until paused, ended, or `budget` more search time is used.
     pub fn run(&mut self, budget: Duration) {
+        self.gate.resume();
         if self.status == Status::Running && self.tx.send(Command::Run(budget)).is_ok() {
             self.sent += 1;
             self.running = true;
@@ -158,18 +196,27 @@ impl Stepper {
 
     /// Once solved: improvement rounds for at most `budget`, or until paused.
     pub fn improve(&mut self, budget: Duration) {
+        self.gate.resume();
         if self.raw_plan().is_some() && self.tx.send(Command::Improve(budget)).is_ok() {
             self.sent += 1;
             self.improving = true;
         }
     }
 
+    /// Stops the worker within milliseconds: it holds at its next poll, in the middle of an
+    /// iteration if need be, and nothing it has done is lost or changed.
     pub fn pause(&mut self) {
+        self.gate.pause();
         if self.tx.send(Command::Pause).is_ok() {
             self.sent += 1;
         }
         self.running = false;
         self.improving = false;
+    }
+
+    /// Whether the worker is paused inside an iteration (or an improvement round).
+    pub fn held(&self) -> bool {
+        self.gate.is_holding()
     }
 
     /// Whether the worker is busy: running, improving, or with commands not yet reported on.
@@ -271,7 +318,8 @@ impl Stepper {
         let end = Instant::now() + timeout;
         loop {
             self.poll();
-            if !self.busy() {
+            // Held at a paused gate counts as idle; once resumed it does not.
+            if !self.busy() || (self.held() && self.gate.is_paused()) {
                 return true;
             }
             if Instant::now() >= end {
@@ -304,6 +352,8 @@ struct Worker {
     improver: Option<Improver>,
     /// When the current Improve ends; `None` when not improving.
     improve_until: Option<Instant>,
+    /// The Pause gate the search polls; the time held there is not search time.
+    gate: Arc<PauseGate>,
 }
 
 impl Worker {
@@ -363,8 +413,11 @@ impl Worker {
                 if let Status::Solved(raw) = self.search.status() {
                     let first = self.first.clone().unwrap_or_else(|| raw.clone());
                     let (puzzle, cfg) = (self.search.puzzle().clone(), self.search.config());
+                    let stop = self.search.stop().clone();
                     self.improver.get_or_insert_with(|| {
-                        Improver::new(puzzle, cfg.clone(), self.seed, first)
+                        let mut imp = Improver::new(puzzle, cfg.clone(), self.seed, first);
+                        imp.set_stop(stop);
+                        imp
                     });
                     self.improve_until = Some(Instant::now() + budget);
                 }
@@ -381,9 +434,9 @@ impl Worker {
     /// One iteration of Alg. 1, then the optimizer if it solved the puzzle; returns false once
     /// the UI is gone.
     fn step(&mut self) -> bool {
-        let t0 = Instant::now();
+        let (t0, held) = (Instant::now(), self.gate.held());
         let events = self.search.step();
-        self.elapsed += t0.elapsed();
+        self.elapsed += t0.elapsed().saturating_sub(self.gate.held() - held);
         if *self.search.status() != Status::Running || self.elapsed >= self.until {
             self.running = false;
         }
@@ -418,6 +471,7 @@ fn worker(
     rx: Receiver<Command>,
     tx: Sender<Update>,
     ctx: Option<egui::Context>,
+    gate: Arc<PauseGate>,
 ) {
     let mut w = Worker {
         search,
@@ -432,6 +486,7 @@ fn worker(
         first: None,
         improver: None,
         improve_until: None,
+        gate,
     };
     if !w.report(Vec::new(), None, false) {
         return;
@@ -576,6 +631,97 @@ mod tests {
             (n - DENSITY_GRIDS..n).collect::<Vec<_>>(),
             "the latest keep theirs"
         );
+    }
+
+    /// A stepper on `p` once x0 has arrived.
+    fn started(p: &Puzzle, seed: u64) -> Stepper {
+        let mut st = Stepper::start(p.clone(), SearchConfig::default(), seed, None);
+        let end = Instant::now() + Duration::from_secs(30);
+        while st.nodes.is_empty() && Instant::now() < end {
+            st.poll();
+            std::thread::sleep(Duration::from_millis(5));
+        }
+        assert_eq!(st.nodes.len(), 1, "x0 arrives first");
+        st
+    }
+
+    #[test]
+    fn a_pause_inside_an_iteration_holds_it_and_changes_nothing() {
+        let p = crate::puzzle::load("puzzles/maze-hard.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        // Two iterations, never paused.
+        let mut a = started(&p, 5);
+        for _ in 0..2 {
+            a.step();
+            assert!(a.wait_idle(Duration::from_secs(120)));
+        }
+        assert_eq!(a.counts.iterations, 2);
+
+        // A Run paused at once: the worker holds at its first poll, inside the iteration.
+        let mut b = started(&p, 5);
+        b.run(Duration::from_secs(600));
+        b.pause();
+        let end = Instant::now() + Duration::from_secs(60);
+        while !b.held() && Instant::now() < end {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        assert!(b.held(), "the worker holds inside its first iteration");
+        assert!(b.wait_idle(Duration::from_secs(1)), "held counts as idle");
+        std::thread::sleep(Duration::from_millis(50));
+        b.poll();
+        assert!(b.held() && b.nodes.len() == 1, "nothing moves while paused");
+        // Step finishes the held iteration (and no more), then one more.
+        b.step();
+        assert!(b.wait_idle(Duration::from_secs(120)));
+        assert!(!b.held());
+        assert_eq!(b.counts.iterations, 1, "Step ends the held iteration");
+        b.step();
+        assert!(b.wait_idle(Duration::from_secs(120)));
+
+        assert_eq!(
+            b.nodes, a.nodes,
+            "the same configurations, in the same order"
+        );
+        assert_eq!(b.log, a.log, "the same events");
+        let (ca, cb) = (a.counts, b.counts);
+        assert_eq!(
+            (
+                ca.iterations,
+                ca.subproblems,
+                ca.solved_subproblems,
+                ca.solves
+            ),
+            (
+                cb.iterations,
+                cb.subproblems,
+                cb.solved_subproblems,
+                cb.solves
+            )
+        );
+        assert_eq!(cb.sub, ca.sub);
+        assert!(b.elapsed < Duration::from_secs(600));
+    }
+
+    #[test]
+    fn a_reset_ends_a_search_held_inside_its_iteration() {
+        let p = crate::puzzle::load("puzzles/maze-hard.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        let mut st = started(&p, 1);
+        st.run(Duration::from_secs(600));
+        st.pause();
+        let end = Instant::now() + Duration::from_secs(60);
+        while !st.held() && Instant::now() < end {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        assert!(st.held());
+        let worker = st.worker.take().expect("a worker");
+        // Reset drops the stepper: the held search must end, not wait for a resume forever.
+        drop(st);
+        let (tx, rx) = mpsc::channel();
+        std::thread::spawn(move || tx.send(worker.join().is_ok()));
+        assert_eq!(rx.recv_timeout(Duration::from_secs(60)), Ok(true));
     }
 
     #[test]

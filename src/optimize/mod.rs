@@ -198,6 +198,17 @@ pub fn optimize(
     seed: u64,
     deadline: Option<Instant>,
 ) -> Optimized {
+    optimize_until(task, plan, cfg, seed, &Stop::at(deadline))
+}
+
+/// [`optimize`] until `stop` fires (a deadline, a cancel, or held while its gate is paused).
+pub fn optimize_until(
+    task: &Task,
+    plan: &Plan,
+    cfg: &OptimizeConfig,
+    seed: u64,
+    stop: &Stop,
+) -> Optimized {
     let t0 = Instant::now();
     let raw = Quality::of(plan);
     let start = task.start();
@@ -225,7 +236,7 @@ pub fn optimize(
         best,
         quality: raw,
         plan: plan.clone(),
-        stop: Stop::at(deadline),
+        stop: stop.clone(),
         candidates: 0,
         stats: SubStats::default(),
     };
@@ -256,7 +267,8 @@ pub fn optimize(
 
 /// Optimizes the plan a search found, with the search's own keyframe and motion settings and
 /// a seed derived from the search's: what `subgoal solve`, the bench, the editor and the
-/// Python package do after a search is solved.
+/// Python package do after a search is solved. It stops at `deadline` or when the search's
+/// own stop is cancelled, and holds while the search's pause gate is paused.
 pub fn optimize_found(
     search: &crate::search::ForwardSearch,
     plan: &Plan,
@@ -264,5 +276,6 @@ pub fn optimize_found(
     deadline: Option<Instant>,
 ) -> Optimized {
     let cfg = OptimizeConfig::with_sub(search.config().sub);
-    optimize(search.task(), plan, &cfg, seed, deadline)
+    let stop = search.stop().with_deadline(deadline);
+    optimize_until(search.task(), plan, &cfg, seed, &stop)
 }
