@@ -20,7 +20,10 @@ fn main() -> anyhow::Result<()> {
     };
     let puzzle = subgoal::puzzle::load(scene.as_ref())?.puzzle;
     let preset: Preset = preset.parse()?;
-    let pauses: usize = rest.first().map_or(Ok(20), |s| s.parse()).context("PAUSES")?;
+    let pauses: usize = rest
+        .first()
+        .map_or(Ok(20), |s| s.parse())
+        .context("PAUSES")?;
     let seed: u64 = rest.get(1).map_or(Ok(0), |s| s.parse()).context("SEED")?;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let mut st = Stepper::start(puzzle, preset.config(), seed, None);

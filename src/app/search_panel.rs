@@ -141,6 +141,7 @@ fn search_controls(
         ));
         let status = match &s.status {
             Status::Running if s.running => "running".to_string(),
+            Status::Running if s.held() => "paused inside an iteration".to_string(),
             Status::Running => "paused".to_string(),
             Status::Solved(p) => format!(
                 "solved: {} pick-places, {:.2} m, validated",

@@ -64,11 +64,13 @@ impl Context {
 
     /// `propose_subgoals(x, o)`: the raw candidates of the configured method, and the kept ones
     /// (filtered, a random subset, the nudges of the goal object, the trivial subgoal last).
-    /// The time spent on raw candidates is added to `counts.subgoal_time`.
+    /// The time spent on raw candidates is added to `counts.subgoal_time`. Once `stop` fires
+    /// the proposal is incomplete and must not be used (the caller asks the stop).
     pub fn propose(
         &self,
         x: &State,
         o: usize,
+        stop: &Stop,
         rng: &mut impl Rng,
         counts: &mut Counts,
     ) -> Proposal {
@@ -80,7 +82,7 @@ impl Context {
                 subgoals::random_candidates(task, x, o, cfg.candidates, rng)
             }
             Method::Btl => {
-                let d = subgoals::paths_density(task, x, o, cfg.btl_cell, 0.2);
+                let d = subgoals::paths_density(task, x, o, cfg.btl_cell, 0.2, stop);
                 let raw = d.sample(cfg.candidates, rng);
                 density = Some(Arc::new(d));
                 raw

@@ -291,7 +291,10 @@ impl ForwardSearch {
             events.push(SearchEvent::Unreachable { node, object: o });
             return;
         }
-        let proposal = ctx.propose(x, o, &mut self.rng, &mut self.counts);
+        let proposal = ctx.propose(x, o, &self.stop, &mut self.rng, &mut self.counts);
+        if self.stop.stopped() {
+            return;
+        }
         let kept = proposal.kept.clone();
         events.push(SearchEvent::SubgoalsProposed { node, proposal });
         for z in kept {

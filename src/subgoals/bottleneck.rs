@@ -13,6 +13,7 @@ use rand::Rng;
 use crate::geometry::Vec2;
 use crate::keyframes::object_fits;
 use crate::state::State;
+use crate::stop::Stop;
 use crate::task::Task;
 
 /// Most cells along a side of the grid graph (a scene with huge limits and no walls is cut to
@@ -81,14 +82,18 @@ impl PartialOrd for Item {
 }
 
 /// The paths density for `object` in configuration `state`, on cells of `cell` meters over
-/// the task's bounds; sources are the vertices within `source_radius` of the object.
+/// the task's bounds; sources are the vertices within `source_radius` of the object. Polls
+/// `stop` per cell and per search step; once it fires, the density so far is returned and
+/// must not be used (the caller asks the stop).
 pub fn paths_density(
     task: &Task,
     state: &State,
     object: usize,
     cell: f64,
     source_radius: f64,
+    stop: &Stop,
 ) -> DensityGrid {
+    let mut poll = stop.poll();
     let world = task.world();
     let [x0, x1, y0, y1] = task.bounds();
     let width = (((x1 - x0) / cell).floor() as usize).clamp(1, MAX_SIDE);
@@ -97,7 +102,7 @@ pub fn paths_density(
     let n = width * height;
     let at = |k: usize| origin + Vec2::new((k % width) as f64, (k / width) as f64) * cell;
     let fits: Vec<bool> = (0..n)
-        .map(|k| object_fits(world, state, object, at(k)))
+        .map(|k| !poll.stopped() && object_fits(world, state, object, at(k)))
         .collect();
     // Moving between neighbours: both ends and the midpoint fit.
     let step_ok = |a: usize, b: usize| {
@@ -121,7 +126,7 @@ pub fn paths_density(
     };
     let mut adj: Vec<Vec<(usize, f64)>> = vec![Vec::new(); n];
     for (k, list) in adj.iter_mut().enumerate() {
-        if fits[k] {
+        if fits[k] && !poll.stopped() {
             *list = neighbours(k)
                 .into_iter()
                 .filter(|&(m, _)| step_ok(k, m))
@@ -148,7 +153,7 @@ pub fn paths_density(
         dist[s] = 0.0;
         heap.push(Item(0.0, s));
         while let Some(Item(d, k)) = heap.pop() {
-            if d > dist[k] {
+            if d > dist[k] || poll.stopped() {
                 continue;
             }
             for &(m, c) in &adj[k] {
@@ -160,7 +165,7 @@ pub fn paths_density(
             }
         }
         for t in 0..n {
-            if t == s || !dist[t].is_finite() {
+            if t == s || !dist[t].is_finite() || poll.stopped() {
                 continue;
             }
             let mut k = pred[t];
