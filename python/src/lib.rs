@@ -8,6 +8,7 @@ mod convert;
 mod plan;
 mod puzzle;
 mod search;
+mod watch;
 
 pyo3::create_exception!(
     subgoal,

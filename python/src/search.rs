@@ -1,11 +1,14 @@
 //! `subgoal.solve`, `subgoal.ForwardSearch` (Alg. 1 one iteration at a time), its events as
 //! dicts, and `subgoal.record`.
 //!
-//! The search runs without the GIL, in slices of at most [`SLICE`], between which pending
-//! signals are checked: Ctrl-C raises `KeyboardInterrupt` within about one slice (or one
-//! iteration, when an iteration takes longer).
+//! `solve` runs the search, the optimizer and each improvement round without the GIL on a
+//! thread of their own while the calling thread checks for signals ([`crate::watch`]): Ctrl-C
+//! raises `KeyboardInterrupt` within milliseconds, also inside an iteration. A stepped
+//! `ForwardSearch.step()` runs its one iteration to its end.
 
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -14,13 +17,12 @@ use pyo3::types::{PyDict, PyList};
 
 use subgoal::motion::Planner;
 use subgoal::search::{ImproveSource, Method, SearchConfig, SearchEvent, Status};
+use subgoal::stop::Stop;
 
 use crate::plan::Plan;
 use crate::puzzle::Puzzle;
+use crate::watch::watched;
 use crate::{PlanError, load_err};
-
-/// Longest stretch the search runs without looking for signals.
-const SLICE: Duration = Duration::from_millis(50);
 
 /// The search configuration from the keyword arguments, as `subgoal solve` builds it from its
 /// flags.
@@ -188,29 +190,19 @@ pub fn solve(
         None => None,
     };
     let mut search = subgoal::search::ForwardSearch::new(p.clone(), cfg, seed);
-    search.set_deadline(Some(deadline));
-    let mut interrupted = None;
-    loop {
-        let slice_end = Instant::now() + SLICE;
-        let run: Result<(), String> = py.detach(|| {
-            while *search.status() == Status::Running && Instant::now() < deadline.min(slice_end) {
-                for e in search.step() {
-                    if let Some(r) = rec.as_mut() {
-                        r.on_event(&e, search.nodes()).map_err(|e| e.to_string())?;
-                    }
+    let cancel = Arc::new(AtomicBool::new(false));
+    search.set_stop(Stop::at(Some(deadline)).with_cancel(cancel.clone()));
+    let (run, mut interrupted) = watched(py, &cancel, || -> Result<(), String> {
+        while *search.status() == Status::Running && !search.stop().stopped() {
+            for e in search.step() {
+                if let Some(r) = rec.as_mut() {
+                    r.on_event(&e, search.nodes()).map_err(|e| e.to_string())?;
                 }
             }
-            Ok(())
-        });
-        run.map_err(PyRuntimeError::new_err)?;
-        if let Err(e) = py.check_signals() {
-            interrupted = Some(e);
-            break;
         }
-        if *search.status() != Status::Running || Instant::now() >= deadline {
-            break;
-        }
-    }
+        Ok(())
+    });
+    run.map_err(PyRuntimeError::new_err)?;
     let search_time = t0.elapsed().as_secs_f64();
     let mut status = search.status().clone();
     let mut raw_plan = None;
@@ -221,7 +213,10 @@ pub fn solve(
     {
         // As `subgoal solve` does: a budget of its own as long as the search's.
         let budget = Instant::now() + Duration::from_secs_f64(timeout);
-        let o = py.detach(|| subgoal::optimize::optimize_found(&search, raw, seed, Some(budget)));
+        let (o, signal) = watched(py, &cancel, || {
+            subgoal::optimize::optimize_found(&search, raw, seed, Some(budget))
+        });
+        interrupted = interrupted.or(signal);
         optimize_time = o.time.as_secs_f64();
         raw_plan = Some(Plan { inner: raw.clone() });
         status = Status::Solved(o.plan);
@@ -241,8 +236,13 @@ pub fn solve(
             seed,
             first.clone(),
         );
+        imp.set_stop(Stop::never().with_cancel(cancel.clone()));
         while Instant::now() < until && improve_rounds.is_none_or(|m| imp.rounds() < m) {
-            let events = py.detach(|| imp.step(Some(until)));
+            let (events, signal) = watched(py, &cancel, || imp.step(Some(until)));
+            if let Some(e) = signal {
+                interrupted = Some(e);
+                break;
+            }
             for e in &events {
                 if let Some(r) = rec.as_mut() {
                     r.on_event(e, search.nodes())

@@ -231,10 +231,18 @@ def test_a_search_stops_at_its_cap_of_configurations():
         subgoal.solve(p, max_configurations=0)
 
 
-def test_ctrl_c_interrupts_a_running_search():
-    # Rnd+R (no filter, no prioritisation) runs for many seconds on maze-hard: far longer than
-    # the half second before the signal.
-    p = subgoal.load(ROOT / "puzzles" / "maze-hard.toml")
+@pytest.mark.parametrize(
+    "path, kwargs",
+    [
+        # Rnd+R (no filter, no prioritisation) runs for many seconds on maze-hard: far longer
+        # than the half second before the signal, in many short iterations.
+        (ROOT / "puzzles" / "maze-hard.toml", {"filter": False, "prio": False}),
+        # The split hall's first iteration is one long carry query: the signal lands in it.
+        (ROOT / "tests" / "data" / "split-hall.toml", {}),
+    ],
+)
+def test_ctrl_c_interrupts_a_running_search(path, kwargs):
+    p = subgoal.load(path)
     # A process started in the background by a shell ignores SIGINT, and Python then installs
     # no handler for it: install Python's own, as an interactive session has it.
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
@@ -242,7 +250,10 @@ def test_ctrl_c_interrupts_a_running_search():
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            subgoal.solve(p, seed=0, filter=False, prio=False, timeout=60)
+            subgoal.solve(p, seed=0, timeout=60, **kwargs)
     finally:
         timer.cancel()
         signal.signal(signal.SIGINT, previous)
+    # The search interrupted is not left running: a new one answers at once.
+    r = subgoal.solve(subgoal.load(ROOT / "puzzles" / "free-cube.toml"), seed=0, timeout=60)
+    assert r.solved
