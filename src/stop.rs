@@ -244,6 +244,19 @@ mod tests {
         assert!(poll.stopped(), "a poll stays stopped");
     }
 
+    /// Pauses `gate` and polls `stop` on another thread; returns once that poll holds.
+    fn held_poll(gate: &PauseGate, stop: &Stop) -> std::thread::JoinHandle<bool> {
+        gate.pause();
+        let held = {
+            let stop = stop.clone();
+            std::thread::spawn(move || stop.stopped())
+        };
+        while !gate.is_holding() {
+            std::thread::yield_now();
+        }
+        held
+    }
+
     #[test]
     fn a_paused_gate_holds_the_poll_until_resumed_or_cancelled() {
         let gate = Arc::new(PauseGate::default());
@@ -252,26 +265,12 @@ mod tests {
             .with_cancel(flag.clone())
             .with_gate(gate.clone());
         assert!(!stop.stopped(), "an open gate does not hold");
-        gate.pause();
-        let held = {
-            let stop = stop.clone();
-            std::thread::spawn(move || stop.stopped())
-        };
-        while !gate.is_holding() {
-            std::thread::yield_now();
-        }
+        let held = held_poll(&gate, &stop);
         gate.resume();
         assert!(!held.join().expect("joins"), "resumed, not stopped");
         assert!(!gate.is_holding() && gate.held() > Duration::ZERO);
 
-        gate.pause();
-        let held = {
-            let stop = stop.clone();
-            std::thread::spawn(move || stop.stopped())
-        };
-        while !gate.is_holding() {
-            std::thread::yield_now();
-        }
+        let held = held_poll(&gate, &stop);
         flag.store(true, Ordering::Relaxed);
         gate.wake();
         assert!(

@@ -645,6 +645,17 @@ mod tests {
         st
     }
 
+    /// Runs and pauses at once: the worker holds at its first poll, inside the iteration.
+    fn paused_at_once(st: &mut Stepper) {
+        st.run(Duration::from_secs(600));
+        st.pause();
+        let end = Instant::now() + Duration::from_secs(60);
+        while !st.held() && Instant::now() < end {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        assert!(st.held(), "the worker holds inside its first iteration");
+    }
+
     #[test]
     fn a_pause_inside_an_iteration_holds_it_and_changes_nothing() {
         let p = crate::puzzle::load("puzzles/maze-hard.toml".as_ref())
@@ -660,13 +671,7 @@ mod tests {
 
         // A Run paused at once: the worker holds at its first poll, inside the iteration.
         let mut b = started(&p, 5);
-        b.run(Duration::from_secs(600));
-        b.pause();
-        let end = Instant::now() + Duration::from_secs(60);
-        while !b.held() && Instant::now() < end {
-            std::thread::sleep(Duration::from_millis(1));
-        }
-        assert!(b.held(), "the worker holds inside its first iteration");
+        paused_at_once(&mut b);
         assert!(b.wait_idle(Duration::from_secs(1)), "held counts as idle");
         std::thread::sleep(Duration::from_millis(50));
         b.poll();
@@ -709,13 +714,7 @@ mod tests {
             .unwrap()
             .puzzle;
         let mut st = started(&p, 1);
-        st.run(Duration::from_secs(600));
-        st.pause();
-        let end = Instant::now() + Duration::from_secs(60);
-        while !st.held() && Instant::now() < end {
-            std::thread::sleep(Duration::from_millis(1));
-        }
-        assert!(st.held());
+        paused_at_once(&mut st);
         let worker = st.worker.take().expect("a worker");
         // Reset drops the stepper: the held search must end, not wait for a resume forever.
         drop(st);
