@@ -184,13 +184,12 @@ impl Solver<'_> {
         stats: &mut SubStats,
     ) -> Result<Vec<PickPlace>, SolveFailure> {
         let mut deepest = SolveFailure::ModeSwitch;
-        let late = || stop.stopped();
         let goal = self.task.goal_object();
         let allowed =
             |s: &Vec<usize>| moving.is_none_or(|m| s.iter().all(|o| *o == goal || m.contains(o)));
         let all = skeletons(state.objects.len(), goal, cfg.max_depth);
         for skeleton in all.into_iter().filter(allowed) {
-            if late() {
+            if stop.stopped() {
                 return Err(SolveFailure::Stopped);
             }
             if !self.mode_switches_alone(state, &skeleton, stop, rng) {
@@ -198,7 +197,7 @@ impl Solver<'_> {
             }
             deepest = deepest.max(SolveFailure::Keyframes);
             for _ in 0..cfg.attempts {
-                if late() {
+                if stop.stopped() {
                     return Err(SolveFailure::Stopped);
                 }
                 if !self.keyframes_jointly(state, &skeleton, stop, rng) {

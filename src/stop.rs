@@ -54,20 +54,6 @@ impl Stop {
         self.deadline
     }
 
-    /// The cancel flag, if any.
-    pub fn cancel_flag(&self) -> Option<&Arc<AtomicBool>> {
-        self.cancel.as_ref()
-    }
-
-    /// The same cancel flag with the earlier of the two deadlines.
-    pub fn sooner(&self, deadline: Option<Instant>) -> Self {
-        let deadline = match (self.deadline, deadline) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        };
-        self.with_deadline(deadline)
-    }
-
     /// This stop with its deadline replaced (the cancel flag and the gate kept).
     pub fn with_deadline(&self, deadline: Option<Instant>) -> Self {
         Self {
@@ -215,17 +201,16 @@ mod tests {
         let future = Instant::now() + Duration::from_secs(3600);
         assert!(!Stop::at(Some(future)).stopped());
         assert_eq!(
-            Stop::at(Some(future)).sooner(Some(past)).deadline(),
+            Stop::at(Some(future)).with_deadline(Some(past)).deadline(),
             Some(past)
         );
-        assert_eq!(Stop::at(None).sooner(Some(future)).deadline(), Some(future));
     }
 
     #[test]
     fn cancel_flag_is_shared() {
         let flag = Arc::new(AtomicBool::new(false));
         let stop = Stop::never().with_cancel(flag.clone());
-        let later = stop.sooner(None);
+        let later = stop.with_deadline(None);
         assert!(!later.stopped());
         flag.store(true, Ordering::Relaxed);
         assert!(stop.stopped() && later.stopped());

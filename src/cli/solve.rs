@@ -141,10 +141,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let interrupted = super::interrupt::flag();
     // Polled inside every query: the timeout and Ctrl-C take effect within milliseconds.
     search.set_stop(Stop::at(Some(deadline)).with_cancel(interrupted.clone()));
-    while *search.status() == Status::Running
-        && Instant::now() < deadline
-        && !interrupted.load(std::sync::atomic::Ordering::Relaxed)
-    {
+    while *search.status() == Status::Running && !search.stop().stopped() {
         for e in search.step() {
             if args.verbose {
                 eprintln!(
