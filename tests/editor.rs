@@ -12,6 +12,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use subgoal::app::EditorApp;
 use subgoal::app::document::Document;
+use subgoal::app::selection::Selected;
 use subgoal::app::tools::{Selection, Tool};
 use subgoal::search::{ForwardSearch, Preset};
 
@@ -138,7 +139,10 @@ fn a_hum_subgoal_placed_for_the_selected_object_is_saved_to_the_file() {
     let object = h.state().edit.doc.puzzle().objects[0].clone();
     let hums = h.state().edit.doc.puzzle().hum_subgoals.len();
     click(&mut h, object.shape.center);
-    assert_eq!(h.state().edit.selection, Some(Selection::Object(0)));
+    assert_eq!(
+        h.state().edit.selection,
+        Selected::only(Some(Selection::Object(0)))
+    );
     h.key_press(Key::H);
     h.run_steps(2);
     assert_eq!(h.state().edit.tool, Tool::Hum);
@@ -502,13 +506,16 @@ fn the_properties_panel_deletes_the_selection_and_a_problem_click_selects_its_su
     let before = h.state().edit.doc.puzzle().clone();
     let object = before.objects[1].clone();
     click(&mut h, object.shape.center);
-    assert_eq!(h.state().edit.selection, Some(Selection::Object(1)));
+    assert_eq!(
+        h.state().edit.selection,
+        Selected::only(Some(Selection::Object(1)))
+    );
     h.get_by_label("Delete object").click();
     h.run_steps(2);
     let p = h.state().edit.doc.puzzle().clone();
     assert_eq!(p.objects.len(), before.objects.len() - 1);
     assert!(p.objects.iter().all(|o| o.name != object.name));
-    assert_eq!(h.state().edit.selection, None);
+    assert_eq!(h.state().edit.selection, Selected::none());
     h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
     h.run_steps(2);
     assert_eq!(h.state().edit.doc.puzzle(), &before, "one undo step");
@@ -525,7 +532,7 @@ fn the_properties_panel_deletes_the_selection_and_a_problem_click_selects_its_su
     );
     // Empty floor: nothing selected.
     click(&mut h, [0.3, -0.4]);
-    assert_eq!(h.state().edit.selection, None);
+    assert_eq!(h.state().edit.selection, Selected::none());
     let message = h
         .state()
         .edit
@@ -536,5 +543,8 @@ fn the_properties_panel_deletes_the_selection_and_a_problem_click_selects_its_su
         .expect("an agent problem");
     h.get_by_label(&message).click();
     h.run_steps(2);
-    assert_eq!(h.state().edit.selection, Some(Selection::Agent));
+    assert_eq!(
+        h.state().edit.selection,
+        Selected::only(Some(Selection::Agent))
+    );
 }

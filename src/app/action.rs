@@ -6,6 +6,8 @@
 use std::path::PathBuf;
 
 use super::files::Purpose;
+use super::group;
+use super::selection::Selected;
 use super::tools::{Selection, Tool};
 use super::{EditorApp, Pending};
 use crate::puzzle::Puzzle;
@@ -41,6 +43,24 @@ pub enum Action {
     },
     /// Delete a part of the puzzle.
     Delete(Selection),
+    /// Delete every selected part.
+    DeleteSelection,
+    /// Select every part of the puzzle.
+    SelectAll,
+    /// Copies of the selected parts, beside them (Ctrl+D).
+    Duplicate,
+    /// The selection to the clipboard as puzzle TOML (Ctrl+C).
+    Copy,
+    /// Copy, then delete the selection (Ctrl+X).
+    Cut,
+    /// Parts from clipboard text (Ctrl+V).
+    Paste(String),
+    /// Move the selection by this much, meters (arrow keys).
+    Nudge([f64; 2]),
+    /// The answer to the recovery question: restore the autosaved work or discard it.
+    Recover {
+        restore: bool,
+    },
     /// One iteration of the search.
     Step,
     /// Iterations until the Run budget is used.
@@ -75,6 +95,10 @@ impl EditorApp {
                 save_first,
                 pending,
             } => {
+                if !save_first {
+                    // The user discarded the changes: so goes their autosave.
+                    self.shell.recovery.forget();
+                }
                 if !save_first || self.save() {
                     self.resume(pending);
                 }
@@ -87,17 +111,55 @@ impl EditorApp {
             }
             Action::Fit => edit.fit(),
             Action::Tool(t) => edit.tool = t,
-            Action::Select(s) => edit.selection = s,
+            Action::Select(s) => edit.selection = Selected::only(s),
             Action::Edit { puzzle, select } => {
                 if *puzzle != *edit.doc.puzzle() {
                     edit.doc.edit(|q| *q = *puzzle);
                 }
-                edit.selection = select;
+                if select != edit.selection.primary() {
+                    edit.selection = Selected::only(select);
+                }
             }
             Action::Delete(s) => {
                 edit.doc.edit(|q| super::tools::delete(q, s));
-                edit.selection = None;
+                edit.selection = Selected::none();
             }
+            Action::DeleteSelection => {
+                let sel = std::mem::take(&mut edit.selection);
+                edit.doc.edit(|q| group::delete_all(q, &sel));
+            }
+            Action::SelectAll => {
+                let p = edit.doc.puzzle();
+                edit.selection = Selected::of(super::tools::inside(
+                    p,
+                    [f64::MIN / 4.0, f64::MIN / 4.0],
+                    [f64::MAX / 4.0, f64::MAX / 4.0],
+                ));
+            }
+            Action::Duplicate => {
+                let step = edit.canvas.step.max(0.01);
+                let sel = edit.selection.clone();
+                let mut added = Selected::none();
+                edit.doc
+                    .edit(|q| added = group::duplicate(q, &sel, [2.0 * step, -2.0 * step]));
+                if !added.is_empty() {
+                    edit.selection = added;
+                }
+            }
+            Action::Copy => {
+                self.copy();
+            }
+            Action::Cut => {
+                if self.copy() {
+                    self.apply(Action::DeleteSelection);
+                }
+            }
+            Action::Paste(text) => self.paste(&text),
+            Action::Nudge(d) => {
+                let sel = edit.selection.clone();
+                edit.doc.edit(|q| group::translate(q, &sel, d));
+            }
+            Action::Recover { restore } => self.recover(restore),
             Action::Step | Action::Run | Action::Reset if !edit.problems.is_empty() => {
                 self.session.clear();
                 self.shell.error =

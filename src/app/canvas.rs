@@ -6,7 +6,10 @@
 use egui::{Color32, Pos2, Rect, Sense, Stroke, StrokeKind};
 
 use super::document::Document;
+use super::group;
 use super::problems::Problem;
+use super::selection::Selected;
+use super::snap;
 use super::tools::{self, Selection, Tool};
 use crate::puzzle::{
     GOAL_OBJECT_COLOR, HumSubgoal, OBJECT_COLOR, Object, RoundedBox, WALL_COLOR, Wall,
@@ -17,6 +20,12 @@ use crate::render::{Instance, ShapeRenderer, View, ViewUniform};
 pub const MIN_SIZE: f64 = 0.02;
 /// Handle half-size and grab distance, points.
 const HANDLE: f32 = 5.0;
+/// Distance of the rotation handle beyond a box's top edge, points.
+const ROTATE_HANDLE: f64 = 22.0;
+/// Angle step of a rotation with Shift held, degrees.
+pub const ROTATE_SNAP_DEG: f64 = 15.0;
+/// How close an edge must come to a guide to snap to it, points.
+const EDGE_SNAP: f64 = 6.0;
 
 /// A pointer gesture in progress.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,10 +36,19 @@ enum Drag {
         start: [f64; 2],
         now: [f64; 2],
     },
-    /// Moving a selection; `offset` is its center minus the grab point.
+    /// Moving the selection by its primary part `sel`; `offset` is that part's center minus
+    /// the grab point.
     Move { sel: Selection, offset: [f64; 2] },
     /// Resizing a box; `fixed` is the opposite corner.
     Resize { sel: Selection, fixed: [f64; 2] },
+    /// Turning a box about its center with its rotation handle.
+    Rotate { sel: Selection },
+    /// A rubber band from `start` to `now` (world meters); `add` keeps the selection (Shift).
+    Band {
+        start: [f64; 2],
+        now: [f64; 2],
+        add: bool,
+    },
 }
 
 /// The canvas' own state: the view, the grid, the gesture in progress.
@@ -41,6 +59,9 @@ pub struct Canvas {
     pub grid: bool,
     /// Whether positions snap to the grid.
     pub snap: bool,
+    /// Whether moved and drawn edges snap to other shapes' edges (and to one agent diameter
+    /// beside them), see [`super::snap`].
+    pub snap_edges: bool,
     /// Grid step, meters.
     pub step: f64,
     /// The canvas' rectangle in the last frame, points.
@@ -58,6 +79,7 @@ impl Default for Canvas {
             view: View::default(),
             grid: true,
             snap: true,
+            snap_edges: false,
             step: 0.05,
             rect: Rect::from_min_size(Pos2::ZERO, egui::vec2(1.0, 1.0)),
             cursor: None,
@@ -158,7 +180,7 @@ impl Canvas {
         ui: &mut egui::Ui,
         doc: &mut Document,
         tool: Tool,
-        selection: &mut Option<Selection>,
+        selection: &mut Selected,
         scene: Scene<'_>,
     ) {
         let (rect, response) = ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
@@ -175,7 +197,7 @@ impl Canvas {
         } else {
             self.drag = None;
         }
-        self.paint(ui, rect, doc, *selection, scene);
+        self.paint(ui, rect, doc, selection, scene);
     }
 
     fn navigate(&mut self, ui: &egui::Ui, response: &egui::Response) {
@@ -217,15 +239,79 @@ impl Canvas {
         })
     }
 
+    /// Where the rotation handle of a box sits: beyond the middle of its top edge (its local
+    /// +y side), world meters; with the middle of that edge.
+    pub fn rotation_handle(&self, b: &crate::puzzle::RoundedBox) -> ([f64; 2], [f64; 2]) {
+        let (s, c) = b.angle.sin_cos();
+        let n = [-s, c];
+        let h = b.size[1] / 2.0;
+        let out = h + ROTATE_HANDLE / self.view.px_per_m;
+        (
+            [b.center[0] + n[0] * out, b.center[1] + n[1] * out],
+            [b.center[0] + n[0] * h, b.center[1] + n[1] * h],
+        )
+    }
+
+    /// The box selection whose rotation handle is under screen point `s`.
+    fn rotation_handle_at(
+        &self,
+        doc: &Document,
+        sel: Option<Selection>,
+        s: Pos2,
+    ) -> Option<Selection> {
+        let sel = sel?;
+        let b = tools::selected_box(doc.puzzle(), sel)?;
+        let d = self.to_screen(self.rotation_handle(&b).0) - s;
+        (d.length() <= HANDLE + 3.0).then_some(sel)
+    }
+
+    /// `p` snapped to the grid (when on), then to other shapes' edges (when on), leaving out
+    /// the parts in `moving`.
+    fn place_point(&self, doc: &Document, p: [f64; 2], moving: &Selected) -> [f64; 2] {
+        let q = self.snapped(p);
+        if !self.snap_edges {
+            return q;
+        }
+        let puzzle = doc.puzzle();
+        let g = snap::guides(puzzle, moving, 2.0 * puzzle.agent.radius);
+        snap::snap_point(&g, q, EDGE_SNAP / self.view.px_per_m)
+    }
+
+    /// Where the primary part `sel` of a moving selection goes when dragged to `want` (its
+    /// center, world meters): on the grid, then with its edges snapped.
+    fn place_moving(
+        &self,
+        doc: &Document,
+        sel: Selection,
+        want: [f64; 2],
+        moving: &Selected,
+    ) -> [f64; 2] {
+        let q = self.snapped(want);
+        if !self.snap_edges {
+            return q;
+        }
+        let p = doc.puzzle();
+        let g = snap::guides(p, moving, 2.0 * p.agent.radius);
+        let tol = EDGE_SNAP / self.view.px_per_m;
+        match tools::selected_box(p, sel) {
+            Some(mut b) => {
+                b.center = q;
+                let d = snap::snap_box(&g, &b, tol);
+                [q[0] + d[0], q[1] + d[1]]
+            }
+            None => snap::snap_point(&g, q, tol),
+        }
+    }
+
     fn edit(
         &mut self,
         ui: &egui::Ui,
         response: &egui::Response,
         doc: &mut Document,
         tool: Tool,
-        selection: &mut Option<Selection>,
+        selection: &mut Selected,
     ) {
-        let space = ui.input(|i| i.key_down(egui::Key::Space));
+        let (space, shift) = ui.input(|i| (i.key_down(egui::Key::Space), i.modifiers.shift));
         let tol = 3.0 / self.view.px_per_m;
         let primary = egui::PointerButton::Primary;
         if response.drag_started_by(primary) && !space {
@@ -236,55 +322,57 @@ impl Canvas {
                 let at = self.to_world(o);
                 self.drag = match tool {
                     Tool::Wall | Tool::Object | Tool::Goal => {
-                        let start = self.snapped(at);
+                        let start = self.place_point(doc, at, &Selected::none());
                         Some(Drag::Create {
                             tool,
                             start,
                             now: start,
                         })
                     }
-                    Tool::Select => {
-                        if let Some((sel, fixed)) = self.handle_at(doc, *selection, o) {
-                            doc.begin_gesture();
-                            Some(Drag::Resize { sel, fixed })
-                        } else if let Some(sel) = tools::hit(doc.puzzle(), at, tol) {
-                            *selection = Some(sel);
-                            doc.begin_gesture();
-                            tools::selected_center(doc.puzzle(), sel).map(|c| Drag::Move {
-                                sel,
-                                offset: [c[0] - at[0], c[1] - at[1]],
-                            })
-                        } else {
-                            None
-                        }
-                    }
+                    Tool::Select => self.start_select_drag(doc, selection, o, at, tol, shift),
                     _ => None,
                 };
             }
         }
-        if let (Some(drag), Some(p)) = (self.drag.as_mut(), response.interact_pointer_pos()) {
-            let at = {
-                let d = p - self.rect.min;
-                self.view.to_world(
-                    [f64::from(d.x), f64::from(d.y)],
-                    [f64::from(self.rect.width()), f64::from(self.rect.height())],
-                )
-            };
-            let snap = |v: [f64; 2]| {
-                if self.snap && self.step > 0.0 {
-                    v.map(|x| (x / self.step).round() * self.step)
-                } else {
-                    v
+        if let (Some(drag), Some(p)) = (self.drag, response.interact_pointer_pos()) {
+            let at = self.to_world(p);
+            match drag {
+                Drag::Create { tool, start, .. } => {
+                    let now = self.place_point(doc, at, &Selected::none());
+                    self.drag = Some(Drag::Create { tool, start, now });
                 }
-            };
-            match *drag {
-                Drag::Create { ref mut now, .. } => *now = snap(at),
                 Drag::Move { sel, offset } => {
-                    let c = snap([at[0] + offset[0], at[1] + offset[1]]);
-                    tools::set_center(doc.gesture_mut(), sel, c);
+                    let want = [at[0] + offset[0], at[1] + offset[1]];
+                    let target = self.place_moving(doc, sel, want, selection);
+                    if let Some(c) = tools::selected_center(doc.puzzle(), sel) {
+                        let d = [target[0] - c[0], target[1] - c[1]];
+                        group::translate(doc.gesture_mut(), selection, d);
+                    }
                 }
                 Drag::Resize { sel, fixed } => {
-                    tools::set_extent(doc.gesture_mut(), sel, fixed, snap(at), MIN_SIZE);
+                    let q = self.place_point(doc, at, &Selected::only(Some(sel)));
+                    tools::set_extent(doc.gesture_mut(), sel, fixed, q, MIN_SIZE);
+                }
+                Drag::Rotate { sel } => {
+                    if let Some(b) = tools::selected_box(doc.puzzle(), sel) {
+                        let (dx, dy) = (at[0] - b.center[0], at[1] - b.center[1]);
+                        if dx.hypot(dy) > 1e-9 {
+                            let mut a = dy.atan2(dx) - std::f64::consts::FRAC_PI_2;
+                            if shift {
+                                let step = ROTATE_SNAP_DEG.to_radians();
+                                a = (a / step).round() * step;
+                            }
+                            let a = a.sin().atan2(a.cos());
+                            tools::set_angle(doc.gesture_mut(), sel, a);
+                        }
+                    }
+                }
+                Drag::Band { start, add, .. } => {
+                    self.drag = Some(Drag::Band {
+                        start,
+                        now: at,
+                        add,
+                    })
                 }
             }
         }
@@ -292,6 +380,15 @@ impl Canvas {
             match self.drag.take() {
                 Some(Drag::Create { tool, start, now }) => {
                     self.create(doc, selection, tool, start, now);
+                }
+                Some(Drag::Band { start, now, add }) => {
+                    let found = tools::inside(doc.puzzle(), start, now);
+                    if !add {
+                        *selection = Selected::none();
+                    }
+                    for s in found {
+                        selection.add(s);
+                    }
                 }
                 Some(_) => doc.end_gesture(),
                 None => {}
@@ -303,16 +400,21 @@ impl Canvas {
             let at = self.to_world(p);
             match tool {
                 Tool::Select | Tool::Wall | Tool::Object | Tool::Goal => {
-                    *selection = tools::hit(doc.puzzle(), at, tol);
+                    let h = tools::hit(doc.puzzle(), at, tol);
+                    match (shift, h) {
+                        (true, Some(s)) => selection.toggle(s),
+                        (true, None) => {}
+                        (false, h) => *selection = Selected::only(h),
+                    }
                 }
                 Tool::Agent => {
                     let c = self.snapped(at);
                     doc.edit(|p| p.agent.start = c);
-                    *selection = Some(Selection::Agent);
+                    *selection = Selected::only(Some(Selection::Agent));
                 }
                 Tool::Hum => {
                     let c = self.snapped(at);
-                    let object = match *selection {
+                    let object = match selection.primary() {
                         Some(Selection::Object(i)) => {
                             doc.puzzle().objects.get(i).map(|o| o.name.clone())
                         }
@@ -328,18 +430,59 @@ impl Canvas {
                 Tool::Delete => {
                     if let Some(s) = tools::hit(doc.puzzle(), at, tol) {
                         doc.edit(|p| tools::delete(p, s));
-                        *selection = None;
+                        *selection = Selected::none();
                     }
                 }
             }
         }
     }
 
+    /// The gesture a primary drag with the Select tool starts at screen point `o` (world
+    /// `at`): the primary box's rotation handle or a corner handle, else moving what is under
+    /// the pointer (with the rest of the selection when it is selected; Shift adds it), else a
+    /// rubber band.
+    fn start_select_drag(
+        &self,
+        doc: &mut Document,
+        selection: &mut Selected,
+        o: Pos2,
+        at: [f64; 2],
+        tol: f64,
+        shift: bool,
+    ) -> Option<Drag> {
+        let primary = selection.primary();
+        if let Some(sel) = self.rotation_handle_at(doc, primary, o) {
+            doc.begin_gesture();
+            return Some(Drag::Rotate { sel });
+        }
+        if let Some((sel, fixed)) = self.handle_at(doc, primary, o) {
+            doc.begin_gesture();
+            return Some(Drag::Resize { sel, fixed });
+        }
+        let Some(sel) = tools::hit(doc.puzzle(), at, tol) else {
+            return Some(Drag::Band {
+                start: at,
+                now: at,
+                add: shift,
+            });
+        };
+        if shift || selection.contains(sel) {
+            selection.add(sel);
+        } else {
+            *selection = Selected::only(Some(sel));
+        }
+        doc.begin_gesture();
+        tools::selected_center(doc.puzzle(), sel).map(|c| Drag::Move {
+            sel,
+            offset: [c[0] - at[0], c[1] - at[1]],
+        })
+    }
+
     /// Adds the box drawn with a tool (nothing when it is smaller than [`MIN_SIZE`]).
     fn create(
         &mut self,
         doc: &mut Document,
-        selection: &mut Option<Selection>,
+        selection: &mut Selected,
         tool: Tool,
         a: [f64; 2],
         b: [f64; 2],
@@ -362,7 +505,7 @@ impl Canvas {
                         color: WALL_COLOR,
                     })
                 });
-                *selection = Some(Selection::Wall(n));
+                *selection = Selected::only(Some(Selection::Wall(n)));
             }
             Tool::Object => {
                 let n = doc.puzzle().objects.len();
@@ -380,7 +523,7 @@ impl Canvas {
                         goal: first,
                     })
                 });
-                *selection = Some(Selection::Object(n));
+                *selection = Selected::only(Some(Selection::Object(n)));
             }
             Tool::Goal => {
                 doc.edit(|p| {
@@ -388,7 +531,7 @@ impl Canvas {
                     p.goal.size = size;
                     p.goal.angle = 0.0;
                 });
-                *selection = Some(Selection::Goal);
+                *selection = Selected::only(Some(Selection::Goal));
             }
             _ => {}
         }
@@ -399,7 +542,7 @@ impl Canvas {
         ui: &egui::Ui,
         rect: Rect,
         doc: &Document,
-        selection: Option<Selection>,
+        selection: &Selected,
         scene: Scene<'_>,
     ) {
         let painter = ui.painter_at(rect);
@@ -444,18 +587,33 @@ impl Canvas {
                 );
             }
         }
-        if let Some(sel) = selection {
-            let accent = Color32::from_rgb(0, 120, 215);
+        let accent = Color32::from_rgb(0, 120, 215);
+        for &sel in selection.items() {
+            let is_primary = selection.primary() == Some(sel);
             if let Some(b) = tools::selected_box(p, sel) {
                 let c = tools::corners(&b).map(|q| self.to_screen(q));
                 for k in 0..4 {
                     painter.line_segment([c[k], c[(k + 1) % 4]], Stroke::new(1.5, accent));
                 }
-                if scene.editable {
+                if scene.editable && is_primary {
                     for q in c {
                         let h = Rect::from_center_size(q, egui::vec2(2.0 * HANDLE, 2.0 * HANDLE));
                         painter.rect_filled(h, 1.0, Color32::WHITE);
                         painter.rect_stroke(h, 1.0, Stroke::new(1.5, accent), StrokeKind::Inside);
+                    }
+                    let (handle, edge) = self.rotation_handle(&b);
+                    let (handle, edge) = (self.to_screen(handle), self.to_screen(edge));
+                    painter.line_segment([edge, handle], Stroke::new(1.0, accent));
+                    painter.circle_filled(handle, HANDLE, Color32::WHITE);
+                    painter.circle_stroke(handle, HANDLE, Stroke::new(1.5, accent));
+                    if let Some(Drag::Rotate { .. }) = self.drag {
+                        painter.text(
+                            handle + egui::vec2(10.0, -10.0),
+                            egui::Align2::LEFT_BOTTOM,
+                            format!("{:.1} deg", b.angle.to_degrees()),
+                            font.clone(),
+                            Color32::DARK_GRAY,
+                        );
                     }
                 }
             } else if let Some(c) = tools::selected_center(p, sel) {
@@ -465,6 +623,11 @@ impl Canvas {
                 };
                 painter.circle_stroke(self.to_screen(c), r as f32 + 3.0, Stroke::new(1.5, accent));
             }
+        }
+        if let Some(Drag::Band { start, now, .. }) = self.drag {
+            let r = Rect::from_two_pos(self.to_screen(start), self.to_screen(now));
+            painter.rect_filled(r, 0.0, Color32::from_rgba_unmultiplied(0, 120, 215, 25));
+            painter.rect_stroke(r, 0.0, Stroke::new(1.0, accent), StrokeKind::Middle);
         }
         if let Some(Drag::Create { start, now, .. }) = self.drag {
             let r = Rect::from_two_pos(self.to_screen(start), self.to_screen(now));

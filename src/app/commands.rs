@@ -15,6 +15,7 @@ impl EditorApp {
         match Document::open(path) {
             Ok((doc, warnings)) => {
                 self.replace_doc(doc);
+                self.offer_recovery();
                 self.shell.recent.add(path);
                 self.shell.error = None;
                 self.shell.notice = Some(if warnings.is_empty() {

@@ -46,6 +46,26 @@ impl EditorApp {
                 }
             }
         }
+        if let Some(found) = &shell.recover {
+            egui::Modal::new(egui::Id::unique("subgoal recover")).show(ctx, |ui| {
+                ui.heading("Recover unsaved work");
+                ui.label(format!(
+                    "Changes to {} were autosaved {} and never saved: the editor was closed \
+                     without saving them, or it stopped.",
+                    found.puzzle.name,
+                    found.age()
+                ));
+                ui.label(format!("Recovery file: {}", found.file.display()));
+                ui.horizontal(|ui| {
+                    if ui.button("Restore").clicked() {
+                        action = Some(Action::Recover { restore: true });
+                    }
+                    if ui.button("Discard").clicked() {
+                        action = Some(Action::Recover { restore: false });
+                    }
+                });
+            });
+        }
         if let Some(e) = shell.error.clone() {
             let mut close = false;
             egui::Window::new("Error")

@@ -4,13 +4,14 @@
 use super::canvas::Canvas;
 use super::document::Document;
 use super::problems::{self, Problem};
-use super::tools::{Selection, Tool};
+use super::selection::Selected;
+use super::tools::Tool;
 
 /// What is being edited and how it is shown.
 pub struct Editing {
     pub doc: Document,
     pub tool: Tool,
-    pub selection: Option<Selection>,
+    pub selection: Selected,
     pub canvas: Canvas,
     /// The problems of the puzzle as it is now (see [`Editing::refresh_problems`]).
     pub problems: Vec<Problem>,
@@ -24,7 +25,7 @@ impl Editing {
         Self {
             doc,
             tool: Tool::Select,
-            selection: None,
+            selection: Selected::none(),
             canvas: Canvas::default(),
             problems: Vec::new(),
             problems_rev: None,
@@ -35,13 +36,17 @@ impl Editing {
     pub fn replace_doc(&mut self, doc: Document) {
         self.doc = doc;
         self.problems_rev = None;
-        self.selection = None;
+        self.selection = Selected::none();
         self.canvas.fit_pending = true;
     }
 
-    /// Recomputes the problems when the document changed since they were computed.
+    /// Recomputes the problems when the document changed since they were computed, and drops
+    /// selected parts that no longer exist.
     pub fn refresh_problems(&mut self) {
         if self.problems_rev != Some(self.doc.revision()) {
+            let p = self.doc.puzzle();
+            self.selection
+                .retain(|s| super::tools::selected_center(p, s).is_some());
             self.problems = problems::problems(self.doc.puzzle());
             self.problems_rev = Some(self.doc.revision());
         }

@@ -17,17 +17,22 @@
 
 mod action;
 pub mod canvas;
+mod clipboard;
 mod commands;
 mod compose;
 mod dialogs;
 pub mod document;
 mod editing;
 pub mod files;
+pub mod group;
 mod panels;
 mod playback;
 pub mod problems;
+pub mod recovery;
 mod search_panel;
+pub mod selection;
 mod session;
+pub mod snap;
 mod stats;
 pub mod stepper;
 pub mod tools;
@@ -78,6 +83,12 @@ struct Shell {
     title: String,
     ctx: Option<egui::Context>,
     stats: FrameStats,
+    /// Autosave of unsaved edits.
+    recovery: recovery::Recovery,
+    /// Unsaved work of an earlier window, waiting for the user to restore or discard it.
+    recover: Option<recovery::Found>,
+    /// The last autosave failure, shown once.
+    autosave_failed: Option<String>,
 }
 
 /// A new puzzle: a 4 x 4 m walled arena with the agent and the goal region, no objects yet.
@@ -141,7 +152,9 @@ impl EditorApp {
             rs.renderer.write().callback_resources.insert(r);
         }
         let ctx = Some(cc.egui_ctx.clone());
-        Self {
+        let recovery =
+            recovery::Recovery::new(config_dir.as_ref().map(|d| d.join(recovery::FOLDER)));
+        let mut app = Self {
             edit: Editing::new(doc),
             session: Session::new(ctx.clone()),
             shell: Shell {
@@ -154,7 +167,79 @@ impl EditorApp {
                 title: String::new(),
                 ctx,
                 stats: FrameStats::new(),
+                recovery,
+                recover: None,
+                autosave_failed: None,
             },
+        };
+        app.offer_recovery();
+        app
+    }
+
+    /// How often unsaved edits are autosaved (at most), for tests and settings.
+    pub fn set_autosave_every(&mut self, every: std::time::Duration) {
+        self.shell.recovery.every = every;
+    }
+
+    /// Autosaved work of an earlier window that the editor offers to restore.
+    pub fn recovery_offer(&self) -> Option<&recovery::Found> {
+        self.shell.recover.as_ref()
+    }
+
+    /// Looks for autosaved work of the document's puzzle and offers it when it differs from
+    /// the document; a recovery file that does not read is reported and kept.
+    pub(super) fn offer_recovery(&mut self) {
+        match self.shell.recovery.find(self.edit.doc.path()) {
+            Ok(Some(found)) if found.puzzle != *self.edit.doc.puzzle() => {
+                self.shell.recover = Some(found);
+            }
+            Ok(Some(same)) => {
+                let _ = self.shell.recovery.discard(&same);
+            }
+            Ok(None) => {}
+            Err(e) => {
+                self.shell.error = Some(format!(
+                    "an autosaved recovery file does not read ({e}); it is kept"
+                ))
+            }
+        }
+    }
+
+    /// Restores the offered autosaved work (one undo step, unsaved) or discards it.
+    pub(super) fn recover(&mut self, restore: bool) {
+        let Some(found) = self.shell.recover.take() else {
+            return;
+        };
+        if restore {
+            self.edit.doc.edit(|p| *p = found.puzzle.clone());
+            self.shell.notice = Some(format!(
+                "restored the work autosaved {} from {}",
+                found.age(),
+                found.file.display()
+            ));
+        } else if let Err(e) = self.shell.recovery.discard(&found) {
+            self.shell.error = Some(format!("cannot remove {}: {e}", found.file.display()));
+        }
+    }
+
+    /// Autosaves unsaved edits when due (not while a recovery offer waits for its answer).
+    fn autosave(&mut self, ctx: &egui::Context) {
+        if self.shell.recover.is_some() {
+            return;
+        }
+        match self
+            .shell
+            .recovery
+            .tick(&self.edit.doc, std::time::Instant::now())
+        {
+            Ok(Some(wait)) => ctx.request_repaint_after(wait),
+            Ok(None) => self.shell.autosave_failed = None,
+            Err(e) => {
+                if self.shell.autosave_failed.as_ref() != Some(&e) {
+                    self.shell.notice = Some(format!("autosave failed: {e}"));
+                    self.shell.autosave_failed = Some(e);
+                }
+            }
         }
     }
 
@@ -206,6 +291,50 @@ impl EditorApp {
         if ctx.egui_wants_keyboard_input() {
             return out;
         }
+        let (duplicate, select_all) = ctx.input_mut(|i| {
+            (
+                i.consume_shortcut(&sc(Modifiers::COMMAND, Key::D)),
+                i.consume_shortcut(&sc(Modifiers::COMMAND, Key::A)),
+            )
+        });
+        let any = !self.edit.selection.is_empty();
+        if duplicate && any {
+            out.push(Action::Duplicate);
+        }
+        if select_all {
+            out.push(Action::SelectAll);
+        }
+        ctx.input(|i| {
+            for e in &i.events {
+                match e {
+                    egui::Event::Copy if any => out.push(Action::Copy),
+                    egui::Event::Cut if any => out.push(Action::Cut),
+                    egui::Event::Paste(text) => out.push(Action::Paste(text.clone())),
+                    _ => {}
+                }
+            }
+        });
+        if any {
+            let step = self.edit.canvas.step.max(1e-3);
+            for (k, d) in [
+                (Key::ArrowLeft, [-1.0, 0.0]),
+                (Key::ArrowRight, [1.0, 0.0]),
+                (Key::ArrowUp, [0.0, 1.0]),
+                (Key::ArrowDown, [0.0, -1.0]),
+            ] {
+                let (plain_k, shift_k) = ctx.input(|i| {
+                    let pressed = i.key_pressed(k);
+                    (
+                        pressed && i.modifiers.is_none(),
+                        pressed && i.modifiers.shift_only(),
+                    )
+                });
+                let f = if shift_k { 10.0 * step } else { step };
+                if plain_k || shift_k {
+                    out.push(Action::Nudge([d[0] * f, d[1] * f]));
+                }
+            }
+        }
         let plain = |i: &egui::InputState, k: Key| i.key_pressed(k) && i.modifiers.is_none();
         for t in tools::Tool::ALL {
             if ctx.input(|i| plain(i, t.key())) {
@@ -215,10 +344,8 @@ impl EditorApp {
         if ctx.input(|i| plain(i, Key::F)) {
             out.push(Action::Fit);
         }
-        if ctx.input(|i| plain(i, Key::Delete) || plain(i, Key::Backspace))
-            && let Some(s) = self.edit.selection
-        {
-            out.push(Action::Delete(s));
+        if ctx.input(|i| plain(i, Key::Delete) || plain(i, Key::Backspace)) && any {
+            out.push(Action::DeleteSelection);
         }
         if ctx.input(|i| plain(i, Key::Escape)) {
             out.push(Action::StopShowing);
@@ -248,6 +375,7 @@ impl eframe::App for EditorApp {
             self.apply(a);
         }
         self.edit.refresh_problems();
+        self.autosave(&ctx);
         let title = self.title();
         if title != self.shell.title {
             ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));

@@ -60,6 +60,32 @@ pub(super) fn menu_bar(ui: &mut egui::Ui, edit: &mut Editing, recent: &Recent) -
                 {
                     ask(Action::Redo);
                 }
+                ui.separator();
+                let any = !edit.selection.is_empty();
+                for (label, key, a) in [
+                    ("Cut", "Ctrl+X", Action::Cut),
+                    ("Copy", "Ctrl+C", Action::Copy),
+                    ("Duplicate", "Ctrl+D", Action::Duplicate),
+                    ("Delete", "Del", Action::DeleteSelection),
+                ] {
+                    if ui
+                        .add_enabled(any, egui::Button::new(label).shortcut_text(key))
+                        .clicked()
+                    {
+                        ask(a);
+                    }
+                }
+                if ui
+                    .button("Paste")
+                    .on_hover_text("Ctrl+V: paste walls, objects and Hum subgoals copied as TOML")
+                    .clicked()
+                {
+                    ui.ctx()
+                        .send_viewport_cmd(egui::ViewportCommand::RequestPaste);
+                }
+                if ui.button("Select all").clicked() {
+                    ask(Action::SelectAll);
+                }
             });
             ui.menu_button("View", |ui| {
                 if ui.button("Fit to scene").clicked() {
@@ -67,6 +93,7 @@ pub(super) fn menu_bar(ui: &mut egui::Ui, edit: &mut Editing, recent: &Recent) -
                 }
                 ui.checkbox(&mut edit.canvas.grid, "Grid");
                 ui.checkbox(&mut edit.canvas.snap, "Snap to grid");
+                ui.checkbox(&mut edit.canvas.snap_edges, "Snap to edges");
             });
         });
         ui.horizontal(|ui| {
@@ -104,6 +131,10 @@ pub(super) fn menu_bar(ui: &mut egui::Ui, edit: &mut Editing, recent: &Recent) -
             }
             ui.checkbox(&mut edit.canvas.grid, "Grid");
             ui.checkbox(&mut edit.canvas.snap, "Snap");
+            ui.checkbox(&mut edit.canvas.snap_edges, "Edges")
+                .on_hover_text(
+                    "Snap to other shapes' edges, and to one agent diameter beside them (exact-width gaps)",
+                );
             let l = ui.label("step");
             ui.add(
                 DragValue::new(&mut edit.canvas.step)
@@ -154,7 +185,7 @@ pub(super) fn right_panel(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
         f(&mut p);
         Action::Edit {
             puzzle: Box::new(p),
-            select: edit.selection,
+            select: edit.selection.primary(),
         }
     };
     egui::Panel::right("subgoal properties")
@@ -214,10 +245,17 @@ pub(super) fn right_panel(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
 
 /// Numeric fields of the selection; the edit or deletion asked for.
 fn properties(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
-    let Some(sel) = edit.selection else {
-        ui.label("Nothing selected. Click a thing with the Select tool.");
+    let Some(sel) = edit.selection.primary() else {
+        ui.label(
+            "Nothing selected. Click a thing with the Select tool; Shift+click or drag a band to select several.",
+        );
         return None;
     };
+    if edit.selection.len() > 1 {
+        multiple(ui, edit);
+        ui.separator();
+        ui.label("Last selected:");
+    }
     let mut p = edit.doc.puzzle().clone();
     let mut select = Some(sel);
     let mut delete = false;
@@ -305,13 +343,35 @@ fn properties(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
     }
     if delete {
         Some(Action::Delete(sel))
-    } else if &p != edit.doc.puzzle() || select != edit.selection {
+    } else if &p != edit.doc.puzzle() || select != Some(sel) {
         Some(Action::Edit {
             puzzle: Box::new(p),
             select,
         })
     } else {
         None
+    }
+}
+
+/// The size of a multiple selection and, for two walls or objects, the free width between them
+/// beside the agent's diameter.
+fn multiple(ui: &mut egui::Ui, edit: &Editing) {
+    let items = edit.selection.items();
+    ui.heading(format!("{} selected", items.len()));
+    ui.label("Drag one to move all; arrow keys nudge by the grid step; Ctrl+D duplicates.");
+    if let [a, b] = items {
+        let p = edit.doc.puzzle();
+        if let Some(w) = super::snap::free_width(p, *a, *b) {
+            let d = 2.0 * p.agent.radius;
+            let verdict = if w < 0.0 {
+                "they overlap".to_string()
+            } else if w + 1e-4 >= d {
+                format!("the agent ({d:.3} m) fits")
+            } else {
+                format!("narrower than the agent ({d:.3} m)")
+            };
+            ui.label(RichText::new(format!("Free width {w:.4} m: {verdict}")).strong());
+        }
     }
 }
 

@@ -217,6 +217,55 @@ pub fn set_extent(p: &mut Puzzle, s: Selection, a: [f64; 2], b: [f64; 2], min: f
     }
 }
 
+/// Sets the angle of a box selection (radians, counter-clockwise), keeping its center.
+pub fn set_angle(p: &mut Puzzle, s: Selection, angle: f64) {
+    match s {
+        Selection::Wall(i) => {
+            if let Some(w) = p.walls.get_mut(i) {
+                w.shape.angle = angle;
+            }
+        }
+        Selection::Object(i) => {
+            if let Some(o) = p.objects.get_mut(i) {
+                o.shape.angle = angle;
+            }
+        }
+        Selection::Goal => p.goal.angle = angle,
+        _ => {}
+    }
+}
+
+/// Every part lying wholly inside the axis-aligned rectangle with corners `a` and `b` (world
+/// meters): walls, objects, the goal region, the agent, Hum subgoals, in that order.
+pub fn inside(p: &Puzzle, a: [f64; 2], b: [f64; 2]) -> Vec<Selection> {
+    let (lo, hi) = (
+        [a[0].min(b[0]), a[1].min(b[1])],
+        [a[0].max(b[0]), a[1].max(b[1])],
+    );
+    let within = |q: [f64; 2], r: f64| {
+        q[0] - r >= lo[0] && q[0] + r <= hi[0] && q[1] - r >= lo[1] && q[1] + r <= hi[1]
+    };
+    let boxed = |s: Selection| {
+        selected_box(p, s).is_some_and(|b| corners(&b).iter().all(|&q| within(q, 0.0)))
+    };
+    let walls = (0..p.walls.len()).map(Selection::Wall);
+    let objects = (0..p.objects.len()).map(Selection::Object);
+    let mut out: Vec<Selection> = walls
+        .chain(objects)
+        .chain(std::iter::once(Selection::Goal))
+        .filter(|&s| boxed(s))
+        .collect();
+    if within(p.agent.start, p.agent.radius) {
+        out.push(Selection::Agent);
+    }
+    out.extend(
+        (0..p.hum_subgoals.len())
+            .filter(|&i| within(p.hum_subgoals[i].position, 0.0))
+            .map(Selection::Hum),
+    );
+    out
+}
+
 /// The four corners of a box, counter-clockwise from (-x, -y), world meters.
 pub fn corners(b: &RoundedBox) -> [[f64; 2]; 4] {
     let (s, c) = b.angle.sin_cos();
