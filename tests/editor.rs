@@ -548,3 +548,6 @@ fn the_properties_panel_deletes_the_selection_and_a_problem_click_selects_its_su
         Selected::only(Some(Selection::Agent))
     );
 }
+
+#[path = "editor_cases/editing.rs"]
+mod editing;
