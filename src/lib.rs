@@ -24,6 +24,7 @@
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod bench;
+pub mod demonstration;
 pub mod fsutil;
 pub mod geometry;
 pub mod improve;

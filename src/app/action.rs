@@ -57,6 +57,18 @@ pub enum Action {
     Paste(String),
     /// Move the selection by this much, meters (arrow keys).
     Nudge([f64; 2]),
+    /// Drive the demonstrating agent by this much, meters (arrow keys in Demonstrate mode).
+    DemoDrive([f64; 2]),
+    /// Undo the last demonstration step.
+    DemoUndo,
+    /// Whether the places of every object become Hum subgoals (else the goal object's only).
+    DemoEveryObject(bool),
+    /// Start the demonstration again from the puzzle's start.
+    DemoRestart,
+    /// Play the demonstration back.
+    DemoPlay,
+    /// Make the demonstration's places the puzzle's Hum subgoals (one undo step).
+    DemoKeep,
     /// The answer to the recovery question: restore the autosaved work or discard it.
     Recover {
         restore: bool,
@@ -90,6 +102,8 @@ impl EditorApp {
                 Purpose::SaveAs => self.save_as(&path),
                 Purpose::ExportPng => self.export_png(&path),
                 Purpose::OpenPlan => self.open_plan(&path),
+                Purpose::SavePlan => self.save_demo_plan(&path),
+                Purpose::SaveDemos => self.save_demos(&path),
             },
             Action::Resume {
                 save_first,
@@ -160,6 +174,20 @@ impl EditorApp {
                 edit.doc.edit(|q| group::translate(q, &sel, d));
             }
             Action::Recover { restore } => self.recover(restore),
+            Action::DemoDrive(d) => edit.demo_mut().drive_by(d),
+            Action::DemoUndo => {
+                edit.demo_mut().undo();
+            }
+            Action::DemoEveryObject(on) => edit.demo_mut().every_object = on,
+            Action::DemoRestart => {
+                let p = edit.doc.puzzle().clone();
+                let d = edit.demo_mut();
+                d.checkpoint();
+                d.demo = crate::demonstration::Demonstration::new(&p);
+                d.refresh();
+            }
+            Action::DemoPlay => self.demo_play(),
+            Action::DemoKeep => self.demo_keep(),
             Action::Step | Action::Run | Action::Reset if !edit.problems.is_empty() => {
                 self.session.clear();
                 self.shell.error =

@@ -5,6 +5,7 @@
 
 use egui::{Color32, Pos2, Rect, Sense, Stroke, StrokeKind};
 
+use super::demo_mode::DemoMode;
 use super::document::Document;
 use super::group;
 use super::problems::Problem;
@@ -181,6 +182,7 @@ impl Canvas {
         doc: &mut Document,
         tool: Tool,
         selection: &mut Selected,
+        demo: Option<&mut DemoMode>,
         scene: Scene<'_>,
     ) {
         let (rect, response) = ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
@@ -192,12 +194,21 @@ impl Canvas {
         self.navigate(ui, &response);
         let pointer = response.hover_pos().or(response.interact_pointer_pos());
         self.cursor = pointer.map(|p| self.to_world(p));
-        if scene.editable {
+        let demonstrating = demo.is_some();
+        if let Some(d) = demo {
+            self.drag = None;
+            self.demonstrate(ui, &response, d);
+        } else if scene.editable {
             self.edit(ui, &response, doc, tool, selection);
         } else {
             self.drag = None;
         }
-        self.paint(ui, rect, doc, selection, scene);
+        let shown = if demonstrating {
+            Selected::none()
+        } else {
+            selection.clone()
+        };
+        self.paint(ui, rect, doc, &shown, scene);
     }
 
     fn navigate(&mut self, ui: &egui::Ui, response: &egui::Response) {
@@ -433,7 +444,60 @@ impl Canvas {
                         *selection = Selected::none();
                     }
                 }
+                // Handled by `demonstrate`.
+                Tool::Demonstrate => {}
             }
+        }
+    }
+
+    /// The Demonstrate tool's gestures: a drag that starts on the agent drives it (it slides
+    /// along what it runs into); a click puts the carried object down, or picks the object
+    /// clicked (where the demonstration has it now).
+    fn demonstrate(&mut self, ui: &egui::Ui, response: &egui::Response, d: &mut DemoMode) {
+        let space = ui.input(|i| i.key_down(egui::Key::Space));
+        let primary = egui::PointerButton::Primary;
+        let tol = 3.0 / self.view.px_per_m;
+        if response.drag_started_by(primary) && !space {
+            let origin = ui
+                .input(|i| i.pointer.press_origin())
+                .or(response.interact_pointer_pos());
+            if let Some(o) = origin {
+                let at = self.to_world(o);
+                let a = d.demo.agent();
+                let r = d.demo.puzzle().agent.radius;
+                if (at[0] - a[0]).hypot(at[1] - a[1]) <= r + tol {
+                    d.checkpoint();
+                    d.grab = Some([a[0] - at[0], a[1] - at[1]]);
+                }
+            }
+        }
+        if let (Some(g), Some(p)) = (d.grab, response.interact_pointer_pos()) {
+            let at = self.to_world(p);
+            d.demo.drive([at[0] + g[0], at[1] + g[1]]);
+        }
+        if response.drag_stopped() && d.grab.take().is_some() {
+            d.drop_checkpoint_if_unchanged();
+            d.refresh();
+        }
+        if response.clicked_by(primary)
+            && let Some(p) = response.interact_pointer_pos()
+        {
+            let at = self.to_world(p);
+            let pose = d.demo.pose();
+            let hit = d
+                .demo
+                .puzzle()
+                .objects
+                .iter()
+                .enumerate()
+                .rev()
+                .find(|(i, o)| {
+                    let mut b = o.shape;
+                    b.center = pose.object(*i).unwrap_or(b.center);
+                    tools::in_box(&b, at, tol)
+                })
+                .map(|(i, _)| i);
+            d.click(hit);
         }
     }
 

@@ -92,23 +92,29 @@ impl EditorApp {
     }
 
     pub(super) fn choose(&mut self, purpose: Purpose) {
-        let dir = self
-            .edit
-            .doc
+        let doc = &self.edit.doc;
+        let dir = doc
             .path()
+            .or(doc.source())
             .and_then(Path::parent)
             .filter(|d| !d.as_os_str().is_empty())
             .map(Path::to_path_buf)
             .or_else(|| std::env::current_dir().ok())
             .unwrap_or_else(|| PathBuf::from("."));
-        let stem = self.edit.doc.path().and_then(Path::file_stem).map_or_else(
-            || "untitled".to_string(),
-            |s| s.to_string_lossy().into_owned(),
-        );
+        let stem = doc
+            .path()
+            .or(doc.source())
+            .and_then(Path::file_stem)
+            .map_or_else(
+                || "untitled".to_string(),
+                |s| s.to_string_lossy().into_owned(),
+            );
         let name = match purpose {
             Purpose::Open | Purpose::OpenPlan => String::new(),
             Purpose::SaveAs => format!("{stem}.toml"),
             Purpose::ExportPng => format!("{stem}.png"),
+            Purpose::SavePlan => format!("{stem}-demonstration.json"),
+            Purpose::SaveDemos => format!("{stem}-demos.toml"),
         };
         self.shell.chooser = Some(FileChooser::new(purpose, dir, &name));
     }

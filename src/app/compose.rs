@@ -15,6 +15,30 @@ impl EditorApp {
             .enumerate()
             .map(|(i, h)| (h.position, format!("{}", i + 1)))
             .collect();
+        if let Some(d) = self
+            .edit
+            .demo
+            .as_ref()
+            .filter(|_| self.edit.demonstrating())
+        {
+            let trace: Vec<[f64; 2]> = d
+                .demo
+                .plan()
+                .segments
+                .iter()
+                .flat_map(|s| s.path().iter().copied())
+                .collect();
+            let path = scene::path(&trace, scene::PLAN_PATH, 2.0, m);
+            let labels = d
+                .demo
+                .hum_subgoals(d.every_object)
+                .iter()
+                .enumerate()
+                .map(|(i, h)| (h.position, format!("H{}", i + 1)))
+                .collect();
+            let pose = d.demo.pose();
+            return (scene::puzzle_over(p, Some(&pose), m, path), false, labels);
+        }
         if let Some(pb) = self.session.playback.as_ref().filter(|pb| pb.active) {
             let (pose, trace) = pb.pose();
             let path = scene::path(&trace, scene::PLAN_PATH, 3.0, m);

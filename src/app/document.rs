@@ -17,6 +17,9 @@ pub struct Document {
     puzzle: Puzzle,
     /// Where it was loaded from or last saved to; `None` for a new puzzle.
     path: Option<PathBuf>,
+    /// The file the puzzle was read from (also for an imported `.g` scene, which keeps no
+    /// path).
+    source: Option<PathBuf>,
     /// The puzzle as last loaded or saved: the document is dirty when it differs.
     saved: Option<Puzzle>,
     undo: Vec<Puzzle>,
@@ -34,6 +37,7 @@ impl Document {
         let saved = path.as_ref().map(|_| puzzle.clone());
         Self {
             puzzle,
+            source: path.clone(),
             path,
             saved,
             undo: Vec::new(),
@@ -54,6 +58,7 @@ impl Document {
         let loaded = puzzle::load_draft(path)?;
         let keep = puzzle::Format::of(path)? == puzzle::Format::Toml;
         let mut doc = Self::new(loaded.puzzle, keep.then(|| path.to_path_buf()));
+        doc.source = Some(path.to_path_buf());
         if !keep {
             doc.saved = Some(doc.puzzle.clone());
         }
@@ -66,6 +71,11 @@ impl Document {
 
     pub fn path(&self) -> Option<&Path> {
         self.path.as_deref()
+    }
+
+    /// The file the puzzle was opened from, `.g` scenes included.
+    pub fn source(&self) -> Option<&Path> {
+        self.source.as_deref()
     }
 
     /// Whether there are changes since the last load or save.

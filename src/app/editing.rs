@@ -2,6 +2,7 @@
 //! live validation of the puzzle under edit.
 
 use super::canvas::Canvas;
+use super::demo_mode::{self, DemoMode};
 use super::document::Document;
 use super::problems::{self, Problem};
 use super::selection::Selected;
@@ -17,6 +18,8 @@ pub struct Editing {
     pub problems: Vec<Problem>,
     /// The document revision `problems` were computed for.
     problems_rev: Option<u64>,
+    /// The demonstration being recorded (kept while other tools are used).
+    pub demo: Option<DemoMode>,
 }
 
 impl Editing {
@@ -29,12 +32,33 @@ impl Editing {
             canvas: Canvas::default(),
             problems: Vec::new(),
             problems_rev: None,
+            demo: None,
         }
+    }
+
+    /// The demonstration of the puzzle as it is now: the one in progress, or a fresh one when
+    /// there is none or the scene changed since it began.
+    pub fn demo_mut(&mut self) -> &mut DemoMode {
+        let p = self.doc.puzzle();
+        let stale = self
+            .demo
+            .as_ref()
+            .is_none_or(|d| !demo_mode::same_scene(d.demo.puzzle(), p));
+        if stale {
+            self.demo = Some(DemoMode::new(p));
+        }
+        self.demo.get_or_insert_with(|| DemoMode::new(p))
+    }
+
+    /// Whether the canvas shows the demonstration (the Demonstrate tool is on).
+    pub fn demonstrating(&self) -> bool {
+        self.tool == super::tools::Tool::Demonstrate
     }
 
     /// Puts `doc` in place of the document, with a fresh view.
     pub fn replace_doc(&mut self, doc: Document) {
         self.doc = doc;
+        self.demo = None;
         self.problems_rev = None;
         self.selection = Selected::none();
         self.canvas.fit_pending = true;

@@ -15,6 +15,10 @@ pub enum Purpose {
     SaveAs,
     ExportPng,
     OpenPlan,
+    /// Save the demonstration as a plan (.json).
+    SavePlan,
+    /// Save the demonstration's Hum subgoals as a demo file beside a scene (.toml).
+    SaveDemos,
 }
 
 impl Purpose {
@@ -24,6 +28,8 @@ impl Purpose {
             Purpose::SaveAs => "Save the puzzle as (.toml, or .g to export)",
             Purpose::ExportPng => "Export the view as PNG",
             Purpose::OpenPlan => "Open a plan (.json) for this puzzle",
+            Purpose::SavePlan => "Save the demonstration as a plan (.json)",
+            Purpose::SaveDemos => "Save the Hum subgoals as a demo file (.toml)",
         }
     }
 
@@ -32,7 +38,8 @@ impl Purpose {
         match self {
             Purpose::Open | Purpose::SaveAs => ext == "toml" || ext == "g",
             Purpose::ExportPng => ext == "png",
-            Purpose::OpenPlan => ext == "json",
+            Purpose::OpenPlan | Purpose::SavePlan => ext == "json",
+            Purpose::SaveDemos => ext == "toml",
         }
     }
 }
@@ -143,7 +150,7 @@ impl FileChooser {
             ui.horizontal(|ui| {
                 let ok = match self.purpose {
                     Purpose::Open | Purpose::OpenPlan => "Open",
-                    Purpose::SaveAs => "Save",
+                    Purpose::SaveAs | Purpose::SavePlan | Purpose::SaveDemos => "Save",
                     Purpose::ExportPng => "Export",
                 };
                 if ui.button(ok).clicked() && !self.path.trim().is_empty() {

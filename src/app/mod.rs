@@ -20,6 +20,9 @@ pub mod canvas;
 mod clipboard;
 mod commands;
 mod compose;
+mod demo_commands;
+pub mod demo_mode;
+mod demo_panel;
 mod dialogs;
 pub mod document;
 mod editing;
@@ -272,10 +275,17 @@ impl EditorApp {
         if self.shell.chooser.is_some() || self.shell.pending.is_some() {
             return out;
         }
+        let demonstrating = self.edit.demonstrating();
         if redo || redo_y {
-            out.push(Action::Redo);
+            if !demonstrating {
+                out.push(Action::Redo);
+            }
         } else if undo {
-            out.push(Action::Undo);
+            out.push(if demonstrating {
+                Action::DemoUndo
+            } else {
+                Action::Undo
+            });
         }
         if save_as {
             out.push(Action::Choose(Purpose::SaveAs));
@@ -297,7 +307,20 @@ impl EditorApp {
                 i.consume_shortcut(&sc(Modifiers::COMMAND, Key::A)),
             )
         });
-        let any = !self.edit.selection.is_empty();
+        let any = !self.edit.selection.is_empty() && !demonstrating;
+        if demonstrating {
+            let step = self.edit.canvas.step.max(1e-3);
+            for (k, d) in [
+                (Key::ArrowLeft, [-1.0, 0.0]),
+                (Key::ArrowRight, [1.0, 0.0]),
+                (Key::ArrowUp, [0.0, 1.0]),
+                (Key::ArrowDown, [0.0, -1.0]),
+            ] {
+                if ctx.input(|i| i.key_pressed(k) && i.modifiers.is_none()) {
+                    out.push(Action::DemoDrive([d[0] * step, d[1] * step]));
+                }
+            }
+        }
         if duplicate && any {
             out.push(Action::Duplicate);
         }
@@ -397,12 +420,24 @@ impl eframe::App for EditorApp {
         }
         let current = self.session.current(self.edit.doc.puzzle());
         let can_search = self.edit.problems.is_empty();
-        if let Some(a) = search_panel::left_panel(ui, &mut self.session, current, can_search) {
+        let human = self
+            .edit
+            .demo
+            .as_ref()
+            .filter(|d| {
+                d.verdict.solves && demo_mode::same_scene(d.demo.puzzle(), self.edit.doc.puzzle())
+            })
+            .map(|d| (d.verdict.carries, d.verdict.length));
+        if let Some(a) = search_panel::left_panel(ui, &mut self.session, current, can_search, human)
+        {
             self.apply(a);
         }
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
+                if self.edit.demonstrating() {
+                    self.edit.demo_mut();
+                }
                 let (shapes, editable, labels) = self.scene_shapes();
                 let Editing {
                     doc,
@@ -410,6 +445,7 @@ impl eframe::App for EditorApp {
                     selection,
                     canvas,
                     problems,
+                    demo,
                     ..
                 } = &mut self.edit;
                 let scene = canvas::Scene {
@@ -418,7 +454,8 @@ impl eframe::App for EditorApp {
                     problems,
                     labels,
                 };
-                canvas.show(ui, doc, *tool, selection, scene);
+                let demo = demo.as_mut().filter(|_| *tool == tools::Tool::Demonstrate);
+                canvas.show(ui, doc, *tool, selection, demo, scene);
             });
         if let Some(pb) = &mut self.session.playback
             && pb.active

@@ -192,6 +192,11 @@ pub(super) fn right_panel(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
         .default_size(270.0)
         .show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
+                if edit.demonstrating()
+                    && let Some(a) = super::demo_panel::demo_section(ui, edit)
+                {
+                    action = Some(a);
+                }
                 ui.heading("Puzzle");
                 let mut name = edit.doc.puzzle().name.clone();
                 ui.horizontal(|ui| {

@@ -17,6 +17,7 @@ pub(super) fn left_panel(
     app: &mut Session,
     current: bool,
     can_search: bool,
+    human: Option<(usize, f64)>,
 ) -> Option<Action> {
     let mut action = None;
     egui::Panel::left("subgoal search")
@@ -26,6 +27,11 @@ pub(super) fn left_panel(
             search_settings(app, ui);
             ui.separator();
             action = search_controls(app, ui, current, can_search);
+            if let Some((carries, length)) = human {
+                ui.label(format!(
+                    "human (demonstrated): {carries} pick-places, {length:.2} m, validated"
+                ));
+            }
             ui.separator();
             tree(app, ui);
             playback(app, ui);

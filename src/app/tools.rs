@@ -20,10 +20,12 @@ pub enum Tool {
     Hum,
     /// Click on a thing to delete it.
     Delete,
+    /// Drive the agent, pick and place objects: a demonstration (see [`super::demo_mode`]).
+    Demonstrate,
 }
 
 impl Tool {
-    pub const ALL: [Tool; 7] = [
+    pub const ALL: [Tool; 8] = [
         Tool::Select,
         Tool::Wall,
         Tool::Object,
@@ -31,6 +33,7 @@ impl Tool {
         Tool::Agent,
         Tool::Hum,
         Tool::Delete,
+        Tool::Demonstrate,
     ];
 
     /// The toolbar label.
@@ -43,6 +46,7 @@ impl Tool {
             Tool::Agent => "Agent",
             Tool::Hum => "Hum",
             Tool::Delete => "Delete",
+            Tool::Demonstrate => "Demonstrate",
         }
     }
 
@@ -56,6 +60,7 @@ impl Tool {
             Tool::Agent => egui::Key::A,
             Tool::Hum => egui::Key::H,
             Tool::Delete => egui::Key::D,
+            Tool::Demonstrate => egui::Key::R,
         }
     }
 
@@ -71,6 +76,9 @@ impl Tool {
                 "Hum (H): click to add a human-demonstrated subgoal for the selected object (or for any object when none is selected)"
             }
             Tool::Delete => "Delete (D): click a wall, object or Hum subgoal to delete it",
+            Tool::Demonstrate => {
+                "Demonstrate (R): drag the agent or use the arrow keys, click an object it touches to pick it, click again to put it down; its places become Hum subgoals"
+            }
         }
     }
 }

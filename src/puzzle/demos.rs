@@ -111,6 +111,27 @@ impl Demos {
         })
     }
 
+    /// The demo file text of these subgoals, with `comment` (one or more lines, no `#`) on top;
+    /// it reads back with [`Demos::from_toml_str`] to equal demonstrations.
+    pub fn to_toml_string(&self, comment: &str) -> String {
+        let mut out = String::new();
+        for line in comment.lines() {
+            out.push_str(&format!("# {line}\n"));
+        }
+        out.push_str("format = 1\n");
+        out.push_str(&format!("scene = {}\n", toml_string(&self.scene)));
+        for h in &self.subgoals {
+            out.push_str(&format!(
+                "\n[[hum]]\nposition = [{:?}, {:?}]\n",
+                h.position[0], h.position[1]
+            ));
+            if let Some(o) = &h.object {
+                out.push_str(&format!("object = {}\n", toml_string(o)));
+            }
+        }
+        out
+    }
+
     /// Appends the demonstrations to `puzzle`'s Hum subgoals, after checking them against it.
     pub fn apply(&self, puzzle: &mut Puzzle, path: &Path) -> Result<(), LoadError> {
         for (i, h) in self.subgoals.iter().enumerate() {
@@ -134,4 +155,9 @@ impl Demos {
         puzzle.hum_subgoals.extend(self.subgoals.iter().cloned());
         Ok(())
     }
+}
+
+/// `s` as a TOML basic string.
+fn toml_string(s: &str) -> String {
+    toml::Value::String(s.to_string()).to_string()
 }
