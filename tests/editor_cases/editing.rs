@@ -303,3 +303,110 @@ fn autosaved_work_is_offered_after_the_window_is_dropped_unsaved_and_restores() 
     );
     assert_eq!(h.state().edit.doc.puzzle(), &edited);
 }
+
+/// A primary-button drag through `points` (world meters), each leg in moves of at most 5 cm.
+fn drag_through(h: &mut Harness<'_, EditorApp>, points: &[[f64; 2]]) {
+    let Some(first) = points.first() else {
+        return;
+    };
+    let s0 = screen(h, *first);
+    move_to(h, s0);
+    press(h, s0, true);
+    for w in points.windows(2) {
+        let n = (((w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1])) / 0.05)
+            .ceil()
+            .max(1.0) as usize;
+        for k in 1..=n {
+            let t = k as f64 / n as f64;
+            let p = [
+                w[0][0] + (w[1][0] - w[0][0]) * t,
+                w[0][1] + (w[1][1] - w[0][1]) * t,
+            ];
+            let s = screen(h, p);
+            move_to(h, s);
+        }
+    }
+    let last = screen(h, *points.last().unwrap_or(first));
+    press(h, last, false);
+    h.run_steps(2);
+}
+
+fn demo_agent(h: &Harness<'_, EditorApp>) -> [f64; 2] {
+    h.state()
+        .edit
+        .demo
+        .as_ref()
+        .expect("a demonstration")
+        .demo
+        .agent()
+}
+
+#[test]
+fn a_demonstration_by_drag_and_clicks_is_a_valid_plan_and_keeps_its_hum_subgoal() {
+    let dir = tmp_dir("demo");
+    let path = copy_puzzle("free-cube.toml", &dir);
+    let mut h = editor(&path);
+    let p = h.state().edit.doc.puzzle().clone();
+    h.key_press(Key::R);
+    h.run_steps(2);
+    assert_eq!(h.state().edit.tool, Tool::Demonstrate);
+    let c = p.objects[0].shape.center;
+    // Drag the agent past the cube and to its east face; then click the cube.
+    let a = demo_agent(&h);
+    drag_through(&mut h, &[a, [c[0] + 0.4, c[1] + 0.6], [c[0] + 0.4, c[1]]]);
+    click(&mut h, c);
+    let d = &h.state().edit.demo.as_ref().unwrap().demo;
+    assert_eq!(
+        d.carried(),
+        Some(0),
+        "picked: {:?}",
+        h.state().edit.demo.as_ref().unwrap().message
+    );
+    // Carry it into the goal: the agent stays east of the cube.
+    let a = demo_agent(&h);
+    let off = [c[0] - a[0], c[1] - a[1]];
+    let g = p.goal.center;
+    drag_through(
+        &mut h,
+        &[a, [a[0], g[1] - off[1]], [g[0] - off[0], g[1] - off[1]]],
+    );
+    click(&mut h, [g[0], g[1]]);
+    let mode = h.state().edit.demo.as_ref().unwrap().clone();
+    assert_eq!(mode.demo.carried(), None, "put down");
+    assert!(mode.verdict.solves, "{:?}", mode.verdict);
+    let plan = mode.demo.plan();
+    let summary = subgoal::plan::validate(&p, &plan).expect("the validator accepts it");
+    assert_eq!(summary.carries, 1);
+    // The human plan is shown beside the planner's.
+    h.get_by_label_contains("human (demonstrated): 1 pick-places");
+    // Undo in Demonstrate mode takes back the place, not a puzzle edit.
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run_steps(2);
+    assert_eq!(
+        h.state().edit.demo.as_ref().unwrap().demo.carried(),
+        Some(0)
+    );
+    assert_eq!(h.state().edit.doc.puzzle(), &p);
+    click(&mut h, [g[0], g[1]]);
+    assert!(h.state().edit.demo.as_ref().unwrap().verdict.solves);
+    // Keep the place as the puzzle's Hum subgoal; save the plan; both read back.
+    h.get_by_label("Keep 1 as Hum subgoals").click();
+    h.run_steps(2);
+    let hums = h.state().edit.doc.puzzle().hum_subgoals.clone();
+    assert_eq!(hums.len(), 1);
+    assert_eq!(hums[0].object.as_deref(), Some("cube"));
+    assert!(p.goal.contains(hums[0].position), "{hums:?}");
+    let plan_file = dir.join("demo-plan.json");
+    h.state_mut().apply(subgoal::app::Action::Chosen(
+        subgoal::app::files::Purpose::SavePlan,
+        plan_file.clone(),
+    ));
+    let read = subgoal::plan::Plan::load(&plan_file).expect("reads back");
+    assert_eq!(read, plan);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    h.run_steps(2);
+    let saved = subgoal::puzzle::load(&path)
+        .expect("saved puzzle loads")
+        .puzzle;
+    assert_eq!(saved.hum_subgoals, hums);
+}
