@@ -139,7 +139,11 @@ fn subproblems(c: &mut Criterion) {
             b.iter(|| {
                 let mut rng = ChaCha8Rng::seed_from_u64(1);
                 let mut stats = SubStats::default();
-                let g = Subgoal { object: gi, place };
+                let g = Subgoal {
+                    object: gi,
+                    place,
+                    grasp: None,
+                };
                 black_box(
                     sub_solve(
                         &task,

@@ -67,6 +67,7 @@ fn main() {
         let g = Subgoal {
             object: gi,
             place: Place::InRegion(p.goal),
+            grasp: None,
         };
         if sub_solve(
             &w,
@@ -108,6 +109,7 @@ fn main() {
                     Subgoal {
                         object: gi,
                         place: Place::At(z),
+                        grasp: None,
                     },
                     &cfg,
                     &subgoal::stop::Stop::never(),

@@ -54,8 +54,9 @@ pub struct Demonstration {
     grasp: Option<Grasp>,
     /// What was done; the last segment is the one being extended.
     segments: Vec<Segment>,
-    /// Every place, in order: the object and where its center was put.
-    places: Vec<(usize, [f64; 2])>,
+    /// Every place, in order: the object, where its center was put, and the grasp it was
+    /// carried with (object center minus agent center).
+    places: Vec<(usize, [f64; 2], [f64; 2])>,
 }
 
 fn v(p: [f64; 2]) -> Vec2 {
@@ -105,8 +106,8 @@ impl Demonstration {
         }
     }
 
-    /// The places so far: object index and center, in order.
-    pub fn places(&self) -> &[(usize, [f64; 2])] {
+    /// The places so far: object index, center and grasp, in order.
+    pub fn places(&self) -> &[(usize, [f64; 2], [f64; 2])] {
         &self.places
     }
 
@@ -275,8 +276,11 @@ impl Demonstration {
     /// Puts the carried object down where it is; returns it (`None`: nothing was carried).
     pub fn place(&mut self) -> Option<usize> {
         let g = self.grasp.take()?;
-        self.places
-            .push((g.object, self.objects[g.object].to_array()));
+        self.places.push((
+            g.object,
+            self.objects[g.object].to_array(),
+            g.offset.to_array(),
+        ));
         self.segments.push(Segment::Move {
             path: vec![self.agent.to_array()],
         });
@@ -317,10 +321,11 @@ impl Demonstration {
         let goal = self.puzzle.goal_object();
         self.places
             .iter()
-            .filter(|(i, _)| every_object || Some(*i) == goal)
-            .map(|&(i, at)| HumSubgoal {
+            .filter(|(i, _, _)| every_object || Some(*i) == goal)
+            .map(|&(i, at, grasp)| HumSubgoal {
                 position: at,
                 object: Some(self.puzzle.objects[i].name.clone()),
+                grasp: Some(grasp),
             })
             .collect()
     }

@@ -210,6 +210,7 @@ impl Solver<'_> {
                     let g = Subgoal {
                         object: o,
                         place: self.place_for(i, skeleton.len()),
+                        grasp: None,
                     };
                     match sub_solve(self.task, &s, g, self.sub, stop, rng, stats) {
                         Ok((step, next)) => {

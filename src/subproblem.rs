@@ -81,6 +81,9 @@ pub struct Subgoal {
     pub object: usize,
     /// Where it goes: a point z, or a region.
     pub place: Place,
+    /// A grasp to try first (object center minus agent center, meters), as a Hum subgoal
+    /// may record it; `None`: random initialisations only.
+    pub grasp: Option<Vec2>,
 }
 
 /// Solves P~(state, g): pick `g.object`, place it at `g.place`. On success returns the
@@ -112,14 +115,28 @@ pub fn sub_solve_in(
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
     let world = task.world();
-    let Subgoal { object, place } = g;
+    let Subgoal {
+        object,
+        place,
+        grasp,
+    } = g;
     if let Place::At(z) = place
         && !keyframes::object_fits(world, state, object, z)
     {
         return Err(SubFailure::PlaceBlocked);
     }
     let attempts = cfg.keyframe_attempts;
-    let (found, ks) = keyframes::keyframes(world, state, object, place, attempts, stop, rng);
+    let (mut found, ks) = keyframes::keyframes(world, state, object, place, attempts, stop, rng);
+    if let Some(offset) = grasp {
+        let c = state.objects[object];
+        let z0 = match place {
+            Place::At(z) => z,
+            _ => c,
+        };
+        if let Some(k) = keyframes::keyframes_from(world, state, object, place, c - offset, z0) {
+            found.insert(0, k);
+        }
+    }
     stats.keyframes.attempts += ks.attempts;
     stats.keyframes.feasible += ks.feasible;
     // Distinct grasps only: many initialisations converge to the same one.

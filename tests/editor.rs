@@ -483,6 +483,9 @@ fn random_session(seed: u64) {
             }
         }
     }
+    // Back to editing: in Demonstrate mode Ctrl+Z undoes demonstration steps instead.
+    h.key_press(Tool::Select.key());
+    h.run_steps(1);
     let mut steps = 0;
     while h.state().edit.doc.can_undo() {
         h.key_press_modifiers(Modifiers::COMMAND, Key::Z);

@@ -87,6 +87,7 @@ fn a_carry_there_and_back_is_removed() {
         let g = Subgoal {
             object: cube,
             place,
+            grasp: None,
         };
         let (pp, next) = sub_solve(
             &task,

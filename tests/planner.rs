@@ -122,3 +122,26 @@ fn solve_prints_actions_and_writes_a_plan_that_validates() {
         String::from_utf8_lossy(&v.stdout)
     );
 }
+
+#[test]
+fn the_recorded_demonstrations_guide_hum_r_to_valid_plans_on_wall_and_maze() {
+    let Some(dir) = common::benchmarks() else {
+        return;
+    };
+    for name in ["p6-wall", "p3-maze"] {
+        let scene = dir.join("puzzles").join(format!("{name}.g"));
+        let mut p = puzzle::load(&scene).expect("loads").puzzle;
+        let demos_file = std::path::Path::new("puzzles/demos").join(format!("{name}.toml"));
+        let demos = subgoal::puzzle::Demos::load(&demos_file).expect("demo file reads");
+        assert!(
+            demos.subgoals.iter().all(|h| h.grasp.is_some()),
+            "{name}: recorded with grasps"
+        );
+        demos.apply(&mut p, &demos_file).expect("fits the scene");
+        let (status, _) = solve(&p, "hum-r", 0, 120.0);
+        let Status::Solved(plan) = status else {
+            panic!("{name}: Hum+R with the demonstration did not solve it: {status:?}");
+        };
+        validate(&p, &plan).expect("the plan validates");
+    }
+}

@@ -99,10 +99,12 @@ fn awkward_names_rotations_and_tied_subgoals_survive_g_export() {
         HumSubgoal {
             position: [0.3, -0.4],
             object: Some("cube".into()),
+            grasp: Some([0.35, -0.05]),
         },
         HumSubgoal {
             position: [-0.5, 0.25],
             object: None,
+            grasp: None,
         },
     ];
     p.description = "line one\nline 'two' with \\ backslash".into();

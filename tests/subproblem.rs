@@ -27,6 +27,7 @@ fn free_cube_to_the_goal_in_one_pick_place() {
         Subgoal {
             object: gi,
             place: Place::InRegion(p.goal),
+            grasp: None,
         },
         &SubSolveConfig::default(),
         &subgoal::stop::Stop::never(),
@@ -56,6 +57,7 @@ fn a_blocked_place_fails_with_the_reason() {
         Subgoal {
             object: gi,
             place: Place::At(x0.objects[0]),
+            grasp: None,
         },
         &SubSolveConfig::default(),
         &subgoal::stop::Stop::never(),
@@ -70,6 +72,7 @@ fn a_blocked_place_fails_with_the_reason() {
         Subgoal {
             object: gi,
             place: Place::InRegion(p.goal),
+            grasp: None,
         },
         &SubSolveConfig::default(),
         &subgoal::stop::Stop::never(),

@@ -435,6 +435,7 @@ impl Canvas {
                         p.hum_subgoals.push(HumSubgoal {
                             position: c,
                             object,
+                            grasp: None,
                         })
                     });
                 }

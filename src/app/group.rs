@@ -195,6 +195,7 @@ mod tests {
         p.hum_subgoals.push(crate::puzzle::HumSubgoal {
             position: [0.0, 0.0],
             object: None,
+            grasp: None,
         });
         let names: Vec<String> = p.walls.iter().map(|w| w.name.clone()).collect();
         let sel = Selected::of([Selection::Wall(2), Selection::Wall(0), Selection::Hum(0)]);

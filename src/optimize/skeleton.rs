@@ -165,6 +165,7 @@ pub fn realise_step(
     let g = Subgoal {
         object: step.object,
         place: step.place,
+        grasp: None,
     };
     sub_solve(task, state, g, cfg, stop, rng, stats).ok()
 }

@@ -8,6 +8,7 @@
 //! [[hum]]
 //! position = [1.7, -1.3]       # where an object's center should be put, meters
 //! object = "obj"               # optional: the object this subgoal is for
+//! grasp = [0.35, 0.0]          # optional: object center minus agent center when put there
 //! ```
 
 use std::path::Path;
@@ -34,6 +35,8 @@ struct Entry {
     position: toml::Spanned<Vec<f64>>,
     #[serde(default)]
     object: Option<String>,
+    #[serde(default)]
+    grasp: Option<toml::Spanned<Vec<f64>>>,
 }
 
 /// Demonstrations read from a file: the scene's file name and the subgoals, in order.
@@ -100,9 +103,33 @@ impl Demos {
             if let Some(message) = bad {
                 return Err(LoadError::at(path, text, at, field, message));
             }
+            let grasp = match &h.grasp {
+                None => None,
+                Some(g) => {
+                    let at = Some(g.span().start);
+                    let field = Some(format!("hum[{i}].grasp"));
+                    let Ok(v) = <[f64; 2]>::try_from(g.get_ref().as_slice()) else {
+                        let n = g.get_ref().len();
+                        let message = format!("expected an array of 2 numbers, found {n}");
+                        return Err(LoadError::at(path, text, at, field, message));
+                    };
+                    let bad = v.iter().find_map(|x| {
+                        if x.is_finite() {
+                            check_coordinate(*x).err()
+                        } else {
+                            Some(format!("must be finite, got {x}"))
+                        }
+                    });
+                    if let Some(message) = bad {
+                        return Err(LoadError::at(path, text, at, field, message));
+                    }
+                    Some(v)
+                }
+            };
             subgoals.push(HumSubgoal {
                 position,
                 object: h.object,
+                grasp,
             });
         }
         Ok(Demos {
@@ -127,6 +154,9 @@ impl Demos {
             ));
             if let Some(o) = &h.object {
                 out.push_str(&format!("object = {}\n", toml_string(o)));
+            }
+            if let Some(g) = h.grasp {
+                out.push_str(&format!("grasp = [{:?}, {:?}]\n", g[0], g[1]));
             }
         }
         out
@@ -160,4 +190,34 @@ impl Demos {
 /// `s` as a TOML basic string.
 fn toml_string(s: &str) -> String {
     toml::Value::String(s.to_string()).to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn demo_text_reads_back_to_equal_subgoals_with_their_grasps() {
+        let d = Demos {
+            scene: "a \"quoted\" scene.g".into(),
+            subgoals: vec![
+                HumSubgoal {
+                    position: [1.25, -0.5],
+                    object: Some("obj".into()),
+                    grasp: Some([-0.35, 1e-7]),
+                },
+                HumSubgoal {
+                    position: [0.0, 2.0],
+                    object: None,
+                    grasp: None,
+                },
+            ],
+        };
+        let text = d.to_toml_string("recorded\nby a test");
+        let back = Demos::from_toml_str(&text, Path::new("t.toml")).expect("reads back");
+        assert_eq!(back, d);
+        let bad = text.replace("grasp = [-0.35, 1e-7]", "grasp = [1.0]");
+        let e = Demos::from_toml_str(&bad, Path::new("t.toml")).unwrap_err();
+        assert!(e.to_string().contains("hum[0].grasp"), "{e}");
+    }
 }

@@ -85,6 +85,11 @@ pub struct HumSubgoal {
     pub position: [f64; 2],
     /// The object this subgoal is meant for; `None` means any object.
     pub object: Option<String>,
+    /// How the object was held when it was put there, as a demonstration records it: the
+    /// object's center minus the agent's, meters (a plan carry's `grasp`). The search tries
+    /// this grasp first for the subgoal; `None`: no preference.
+    #[serde(default)]
+    pub grasp: Option<[f64; 2]>,
 }
 
 /// A whole puzzle. Build one with a loader or by hand, then call

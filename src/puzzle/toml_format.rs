@@ -124,6 +124,12 @@ struct FileHum {
     position: [f64; 2],
     #[serde(default, skip_serializing_if = "Option::is_none")]
     object: Option<String>,
+    #[serde(
+        default,
+        deserialize_with = "exact_opt",
+        skip_serializing_if = "Option::is_none"
+    )]
+    grasp: Option<[f64; 2]>,
 }
 
 impl From<File> for Puzzle {
@@ -176,6 +182,7 @@ impl From<File> for Puzzle {
                 .map(|h| HumSubgoal {
                     position: h.position,
                     object: h.object,
+                    grasp: h.grasp,
                 })
                 .collect(),
         }
@@ -229,6 +236,7 @@ impl From<&Puzzle> for File {
                 .map(|h| FileHum {
                     position: h.position,
                     object: h.object.clone(),
+                    grasp: h.grasp,
                 })
                 .collect(),
         }

@@ -338,6 +338,9 @@ impl Puzzle {
         }
         for (i, h) in self.hum_subgoals.iter().enumerate() {
             finite2(&format!("hum[{i}].position"), h.position)?;
+            if let Some(g) = h.grasp {
+                finite2(&format!("hum[{i}].grasp"), g)?;
+            }
         }
         Ok(())
     }
@@ -442,6 +445,7 @@ mod tests {
         p.hum_subgoals.push(crate::puzzle::HumSubgoal {
             position: [0.0, 0.0],
             object: Some("nothing".into()),
+            grasp: None,
         });
         let all = p.problems();
         let kinds: Vec<(ProblemKind, Option<Subject>)> =

@@ -64,12 +64,15 @@ impl Context {
 
     /// `propose_subgoals(x, o)`: the raw candidates of the configured method, and the kept ones
     /// (filtered, a random subset, the nudges of the goal object, the trivial subgoal last).
+    /// For Hum, the candidates are the Hum subgoals from index `hum_next` on (see
+    /// [`subgoals::human_candidates`]).
     /// The time spent on raw candidates is added to `counts.subgoal_time`. Once `stop` fires
     /// the proposal is incomplete and must not be used (the caller asks the stop).
     pub fn propose(
         &self,
         x: &State,
         o: usize,
+        hum_next: usize,
         stop: &Stop,
         rng: &mut impl Rng,
         counts: &mut Counts,
@@ -87,7 +90,7 @@ impl Context {
                 density = Some(Arc::new(d));
                 raw
             }
-            Method::Hum => subgoals::human_candidates(task, o),
+            Method::Hum => subgoals::human_candidates(task, o, hum_next),
         };
         counts.subgoal_time += t0.elapsed();
         let mut kept = if cfg.filter {
@@ -98,7 +101,7 @@ impl Context {
         kept.shuffle(rng);
         kept.truncate(cfg.subset);
         let here = x.objects[o];
-        if cfg.nudges && o == task.goal_object() {
+        if cfg.nudges && cfg.method != Method::Hum && o == task.goal_object() {
             for dx in NUDGE_STEPS {
                 for dy in NUDGE_STEPS {
                     if dx != 0.0 || dy != 0.0 {

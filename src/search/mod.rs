@@ -56,6 +56,9 @@ pub struct Node {
     pub score: f64,
     /// How often it was expanded.
     pub visits: u32,
+    /// Hum: the index in the puzzle's Hum subgoal list after the last one placed on the way to
+    /// this configuration (0 at x0): only the subgoals from here on are proposed from it.
+    pub hum_next: usize,
 }
 
 /// Where the search stands.
@@ -116,6 +119,7 @@ impl ForwardSearch {
             parent: None,
             score,
             visits: 0,
+            hum_next: 0,
         });
         Self {
             ctx: Context { task, cfg },
@@ -291,7 +295,8 @@ impl ForwardSearch {
             events.push(SearchEvent::Unreachable { node, object: o });
             return;
         }
-        let proposal = ctx.propose(x, o, &self.stop, &mut self.rng, &mut self.counts);
+        let hum_next = self.tree.nodes[node].hum_next;
+        let proposal = ctx.propose(x, o, hum_next, &self.stop, &mut self.rng, &mut self.counts);
         if self.stop.stopped() {
             return;
         }
@@ -308,9 +313,17 @@ impl ForwardSearch {
                 break;
             }
             self.counts.subproblems += 1;
+            let hum = match ctx.cfg.method {
+                Method::Hum => crate::subgoals::human_index(&ctx.task, o, hum_next, z),
+                _ => None,
+            };
+            let grasp = hum
+                .and_then(|k| ctx.task.puzzle().hum_subgoals[k].grasp)
+                .map(Vec2::from);
             let g = Subgoal {
                 object: o,
                 place: Place::At(z),
+                grasp,
             };
             let solved = sub_solve_in(
                 &ctx.task,
@@ -351,11 +364,13 @@ impl ForwardSearch {
             self.tree.note_similar(&next, cell);
             let score = ctx.task.score(&next);
             let to = self.tree.nodes.len();
+            let hum_next = hum.map_or(hum_next, |k| k + 1);
             self.tree.nodes.push(Node {
                 state: next,
                 parent: Some((node, step.clone())),
                 score,
                 visits: 0,
+                hum_next,
             });
             events.push(SearchEvent::SubproblemSolved {
                 from: node,

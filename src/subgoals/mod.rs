@@ -8,5 +8,5 @@ mod random;
 
 pub use bottleneck::{DensityGrid, paths_density};
 pub use filter::filter;
-pub use human::human_candidates;
+pub use human::{human_candidates, human_index};
 pub use random::random_candidates;

@@ -199,6 +199,10 @@ pub fn to_g_string(p: &Puzzle, dialect: Dialect) -> String {
             .object
             .as_ref()
             .map_or(String::new(), |o| format!(", subgoal_object:{}", quoted(o)));
+        let extra = match h.grasp {
+            Some(g) => format!("{extra}, subgoal_grasp:{}", arr(&g)),
+            None => extra,
+        };
         let _ = writeln!(
             out,
             "{SUBGOAL_PREFIX}{} (world) {{ shape:ssBox, Q:{}, size:[0.1 0.1 0.1 0.005], color:[0.3 0.3 0.3 0.9], contact:0{extra} }}",

@@ -17,7 +17,8 @@
 //!
 //! Two attributes of our own survive a round trip through RAI, which ignores unknown keys:
 //! `subgoal_name:'...'` (a model name that differs from the frame name) and
-//! `subgoal_object:'...'` (the object a Hum subgoal is tied to).
+//! `subgoal_object:'...'` (the object a Hum subgoal is tied to) and `subgoal_grasp:[x y]` (its
+//! grasp, docs/puzzle-format.md).
 
 use std::collections::HashSet;
 use std::path::Path;
@@ -520,12 +521,24 @@ pub fn puzzle_from_graph_with(
             let (x, y, _) = planar(f, &poses[order])?;
             let rank = n.parse::<u64>().unwrap_or(u64::MAX);
             let object = word(f, "subgoal_object").map(str::to_string);
+            let grasp = match numbers(f, "subgoal_grasp")? {
+                None => None,
+                Some(&[x, y]) => Some([x, y]),
+                Some(v) => {
+                    return Err(frame_err(
+                        f,
+                        Some("subgoal_grasp"),
+                        format!("expected 2 numbers, found {}", v.len()),
+                    ));
+                }
+            };
             hum.push((
                 rank,
                 order,
                 HumSubgoal {
                     position: [x, y],
                     object,
+                    grasp,
                 },
                 f,
             ));
