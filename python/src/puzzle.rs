@@ -72,7 +72,7 @@ impl Puzzle {
         to_py(py, &self.inner.goal)
     }
 
-    /// The Hum subgoals: dicts with `position` and `object` (or None).
+    /// The Hum subgoals: dicts with `position`, `object` (or None) and `grasp` (or None).
     #[getter]
     fn hum_subgoals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         to_py(py, &self.inner.hum_subgoals)

@@ -35,6 +35,7 @@ pub mod recovery;
 mod search_panel;
 pub mod selection;
 mod session;
+mod shortcuts;
 pub mod snap;
 mod stats;
 pub mod stepper;
@@ -47,7 +48,7 @@ pub use session::{Overlays, Session};
 use std::path::{Path, PathBuf};
 
 use document::Document;
-use files::{FileChooser, Purpose, Recent};
+use files::{FileChooser, Recent};
 use stats::FrameStats;
 
 use crate::puzzle::{Agent, GoalRegion, Puzzle, RoundedBox, WALL_COLOR, Wall};
@@ -254,126 +255,6 @@ impl EditorApp {
     /// The notice shown, if any.
     pub fn notice(&self) -> Option<&str> {
         self.shell.notice.as_deref()
-    }
-
-    /// What the keyboard shortcuts ask for in this frame.
-    fn shortcuts(&self, ctx: &egui::Context) -> Vec<Action> {
-        use egui::{Key, KeyboardShortcut, Modifiers};
-        let sc = |m: Modifiers, k: Key| KeyboardShortcut::new(m, k);
-        let cmd_shift = Modifiers::COMMAND | Modifiers::SHIFT;
-        let (redo, undo, redo_y, save_as, save, open, new) = ctx.input_mut(|i| {
-            let redo = i.consume_shortcut(&sc(cmd_shift, Key::Z));
-            let undo = i.consume_shortcut(&sc(Modifiers::COMMAND, Key::Z));
-            let redo_y = i.consume_shortcut(&sc(Modifiers::COMMAND, Key::Y));
-            let save_as = i.consume_shortcut(&sc(cmd_shift, Key::S));
-            let save = i.consume_shortcut(&sc(Modifiers::COMMAND, Key::S));
-            let open = i.consume_shortcut(&sc(Modifiers::COMMAND, Key::O));
-            let new = i.consume_shortcut(&sc(Modifiers::COMMAND, Key::N));
-            (redo, undo, redo_y, save_as, save, open, new)
-        });
-        let mut out = Vec::new();
-        if self.shell.chooser.is_some() || self.shell.pending.is_some() {
-            return out;
-        }
-        let demonstrating = self.edit.demonstrating();
-        if redo || redo_y {
-            if !demonstrating {
-                out.push(Action::Redo);
-            }
-        } else if undo {
-            out.push(if demonstrating {
-                Action::DemoUndo
-            } else {
-                Action::Undo
-            });
-        }
-        if save_as {
-            out.push(Action::Choose(Purpose::SaveAs));
-        } else if save {
-            out.push(Action::Save);
-        }
-        if open {
-            out.push(Action::Choose(Purpose::Open));
-        }
-        if new {
-            out.push(Action::New);
-        }
-        if ctx.egui_wants_keyboard_input() {
-            return out;
-        }
-        let (duplicate, select_all) = ctx.input_mut(|i| {
-            (
-                i.consume_shortcut(&sc(Modifiers::COMMAND, Key::D)),
-                i.consume_shortcut(&sc(Modifiers::COMMAND, Key::A)),
-            )
-        });
-        let any = !self.edit.selection.is_empty() && !demonstrating;
-        if demonstrating {
-            let step = self.edit.canvas.step.max(1e-3);
-            for (k, d) in [
-                (Key::ArrowLeft, [-1.0, 0.0]),
-                (Key::ArrowRight, [1.0, 0.0]),
-                (Key::ArrowUp, [0.0, 1.0]),
-                (Key::ArrowDown, [0.0, -1.0]),
-            ] {
-                if ctx.input(|i| i.key_pressed(k) && i.modifiers.is_none()) {
-                    out.push(Action::DemoDrive([d[0] * step, d[1] * step]));
-                }
-            }
-        }
-        if duplicate && any {
-            out.push(Action::Duplicate);
-        }
-        if select_all {
-            out.push(Action::SelectAll);
-        }
-        ctx.input(|i| {
-            for e in &i.events {
-                match e {
-                    egui::Event::Copy if any => out.push(Action::Copy),
-                    egui::Event::Cut if any => out.push(Action::Cut),
-                    egui::Event::Paste(text) => out.push(Action::Paste(text.clone())),
-                    _ => {}
-                }
-            }
-        });
-        if any {
-            let step = self.edit.canvas.step.max(1e-3);
-            for (k, d) in [
-                (Key::ArrowLeft, [-1.0, 0.0]),
-                (Key::ArrowRight, [1.0, 0.0]),
-                (Key::ArrowUp, [0.0, 1.0]),
-                (Key::ArrowDown, [0.0, -1.0]),
-            ] {
-                let (plain_k, shift_k) = ctx.input(|i| {
-                    let pressed = i.key_pressed(k);
-                    (
-                        pressed && i.modifiers.is_none(),
-                        pressed && i.modifiers.shift_only(),
-                    )
-                });
-                let f = if shift_k { 10.0 * step } else { step };
-                if plain_k || shift_k {
-                    out.push(Action::Nudge([d[0] * f, d[1] * f]));
-                }
-            }
-        }
-        let plain = |i: &egui::InputState, k: Key| i.key_pressed(k) && i.modifiers.is_none();
-        for t in tools::Tool::ALL {
-            if ctx.input(|i| plain(i, t.key())) {
-                out.push(Action::Tool(t));
-            }
-        }
-        if ctx.input(|i| plain(i, Key::F)) {
-            out.push(Action::Fit);
-        }
-        if ctx.input(|i| plain(i, Key::Delete) || plain(i, Key::Backspace)) && any {
-            out.push(Action::DeleteSelection);
-        }
-        if ctx.input(|i| plain(i, Key::Escape)) {
-            out.push(Action::StopShowing);
-        }
-        out
     }
 
     fn title(&self) -> String {

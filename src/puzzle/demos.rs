@@ -86,45 +86,10 @@ impl Demos {
         }
         let mut subgoals = Vec::with_capacity(f.hum.len());
         for (i, h) in f.hum.into_iter().enumerate() {
-            let at = Some(h.position.span().start);
-            let field = Some(format!("hum[{i}].position"));
-            let Ok(position) = <[f64; 2]>::try_from(h.position.get_ref().as_slice()) else {
-                let n = h.position.get_ref().len();
-                let message = format!("expected an array of 2 numbers, found {n}");
-                return Err(LoadError::at(path, text, at, field, message));
-            };
-            let bad = position.iter().find_map(|v| {
-                if v.is_finite() {
-                    check_coordinate(*v).err()
-                } else {
-                    Some(format!("must be finite, got {v}"))
-                }
-            });
-            if let Some(message) = bad {
-                return Err(LoadError::at(path, text, at, field, message));
-            }
+            let position = pair(&h.position, &format!("hum[{i}].position"), text, path)?;
             let grasp = match &h.grasp {
                 None => None,
-                Some(g) => {
-                    let at = Some(g.span().start);
-                    let field = Some(format!("hum[{i}].grasp"));
-                    let Ok(v) = <[f64; 2]>::try_from(g.get_ref().as_slice()) else {
-                        let n = g.get_ref().len();
-                        let message = format!("expected an array of 2 numbers, found {n}");
-                        return Err(LoadError::at(path, text, at, field, message));
-                    };
-                    let bad = v.iter().find_map(|x| {
-                        if x.is_finite() {
-                            check_coordinate(*x).err()
-                        } else {
-                            Some(format!("must be finite, got {x}"))
-                        }
-                    });
-                    if let Some(message) = bad {
-                        return Err(LoadError::at(path, text, at, field, message));
-                    }
-                    Some(v)
-                }
+                Some(g) => Some(pair(g, &format!("hum[{i}].grasp"), text, path)?),
             };
             subgoals.push(HumSubgoal {
                 position,
@@ -184,6 +149,33 @@ impl Demos {
         }
         puzzle.hum_subgoals.extend(self.subgoals.iter().cloned());
         Ok(())
+    }
+}
+
+/// A `[x, y]` field of a `[[hum]]` entry: exactly two finite numbers within
+/// [`crate::limits::MAX_COORDINATE`], else an error at its line naming `field`.
+fn pair(
+    v: &toml::Spanned<Vec<f64>>,
+    field: &str,
+    text: &str,
+    path: &Path,
+) -> Result<[f64; 2], LoadError> {
+    let at = Some(v.span().start);
+    let err = |message: String| LoadError::at(path, text, at, Some(field.to_string()), message);
+    let Ok(xy) = <[f64; 2]>::try_from(v.get_ref().as_slice()) else {
+        let n = v.get_ref().len();
+        return Err(err(format!("expected an array of 2 numbers, found {n}")));
+    };
+    let bad = xy.iter().find_map(|x| {
+        if x.is_finite() {
+            check_coordinate(*x).err()
+        } else {
+            Some(format!("must be finite, got {x}"))
+        }
+    });
+    match bad {
+        Some(message) => Err(err(message)),
+        None => Ok(xy),
     }
 }
 
