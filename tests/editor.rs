@@ -397,8 +397,11 @@ fn the_canvas_paint_callback_draws_the_scene_in_the_window() {
     let w = &p.walls[0];
     let wc = w.color.map(|c| c as f32);
     near(&px(w.shape.center), wc, "wall");
+    // Off the object's center, where its name is written.
     let o = &p.objects[0];
-    near(&px(o.shape.center), o.color.map(|c| c as f32), "object");
+    let (c, sz) = (o.shape.center, o.shape.size);
+    let off_label = [c[0] + 0.35 * sz[0], c[1] - 0.35 * sz[1]];
+    near(&px(off_label), o.color.map(|c| c as f32), "object");
 }
 
 #[test]

@@ -54,12 +54,24 @@ fn paths(chunks: &[Chunk]) -> BTreeSet<String> {
 }
 
 /// The values of component `C` (descriptor `d`) at `entity` in the row with the latest time on
-/// `timeline`.
+/// `timeline` that has any.
 fn latest<C: rerun::Component>(
     chunks: &[Chunk],
     entity: &str,
     d: rerun::ComponentDescriptor,
     timeline: &'static str,
+) -> Vec<C> {
+    latest_with(chunks, entity, d, timeline, false)
+}
+
+/// [`latest`], or with `empty_too` the latest row even if it holds no value (for an entity whose
+/// one archetype may be logged empty).
+fn latest_with<C: rerun::Component>(
+    chunks: &[Chunk],
+    entity: &str,
+    d: rerun::ComponentDescriptor,
+    timeline: &'static str,
+    empty_too: bool,
 ) -> Vec<C> {
     let tl = TimelineName::from(timeline);
     let mut best: Option<(i64, Vec<C>)> = None;
@@ -72,7 +84,7 @@ fn latest<C: rerun::Component>(
             .map(|s| s.to_vec())
             .collect();
         for ((t, _), v) in c.iter_indices(&tl).zip(rows) {
-            if v.is_empty() {
+            if v.is_empty() && !empty_too {
                 continue;
             }
             let t = t.as_i64();
@@ -84,29 +96,83 @@ fn latest<C: rerun::Component>(
     best.map(|b| b.1).unwrap_or_default()
 }
 
-fn record_search(
-    puzzle_file: &Path,
-    method: &str,
-    seed: u64,
-    secs: u64,
-    out: &Path,
-) -> (usize, usize, Status) {
+/// What a recorded search ended with: its configurations, for the solved one the path from the
+/// root to it (indices), and its status.
+struct Recorded {
+    nodes: usize,
+    solution_path: Vec<usize>,
+    status: Status,
+}
+
+fn record_search(puzzle_file: &Path, method: &str, seed: u64, secs: u64, out: &Path) -> Recorded {
     let p = puzzle::load(puzzle_file).unwrap().puzzle;
     let cfg = method.parse::<Preset>().unwrap().config();
     let mut rec = Recorder::create(out, &p, Some(cfg.method)).unwrap();
     let mut search = ForwardSearch::new(p, cfg, seed);
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
     search.set_deadline(Some(deadline));
+    let mut solved = None;
     while *search.status() == Status::Running && std::time::Instant::now() < deadline {
         for e in search.step() {
+            if let subgoal::search::SearchEvent::Solved { node, .. } = &e {
+                solved = Some(*node);
+            }
             rec.on_event(&e, search.nodes()).unwrap();
         }
     }
     let status = search.status().clone();
     rec.finish(search.nodes(), &status).unwrap();
-    let nodes = search.nodes().len();
-    let edges = search.nodes().iter().filter(|n| n.parent.is_some()).count();
-    (nodes, edges, status)
+    let mut solution_path = Vec::new();
+    let mut at = solved;
+    while let Some(i) = at {
+        solution_path.push(i);
+        at = search.nodes()[i].parent.as_ref().map(|p| p.0);
+    }
+    solution_path.reverse();
+    Recorded {
+        nodes: search.nodes().len(),
+        solution_path,
+        status,
+    }
+}
+
+/// The configurations the layered tree stands for at the end: its points, and the totals its
+/// folds (`+k` or `+k (m)`) stand for; and the number of its edges.
+fn layered_tree(chunks: &[Chunk]) -> (usize, usize, usize) {
+    let points: Vec<rerun::components::Position2D> = latest(
+        chunks,
+        "/search/tree_layout/nodes",
+        rerun::Points2D::descriptor_positions(),
+        "iteration",
+    );
+    let folds: Vec<rerun::components::Text> = latest_with(
+        chunks,
+        "/search/tree_layout/folds",
+        rerun::Points2D::descriptor_labels(),
+        "iteration",
+        true,
+    );
+    let folded: usize = folds
+        .iter()
+        .map(|t| {
+            let t = t.as_str().trim_start_matches('+');
+            match t.split_once(" (") {
+                Some((_, total)) => total.trim_end_matches(')').parse::<usize>().unwrap(),
+                None => t.parse::<usize>().unwrap(),
+            }
+        })
+        .sum();
+    let edges: Vec<rerun::components::LineStrip2D> = latest(
+        chunks,
+        "/search/tree_layout/edges",
+        rerun::LineStrips2D::descriptor_strips(),
+        "iteration",
+    );
+    (
+        points.len(),
+        folded,
+        points.len() + folds.len() - edges.len(),
+    )
 }
 
 #[test]
@@ -114,9 +180,13 @@ fn a_solved_search_reads_back_with_its_tree_and_plan() {
     let out = tmp("four-blocks.rrd");
     let file = own("four-blocks.toml");
     // A search that needs subproblems, so that the tree has more than the root.
-    let (nodes, edges, status) = record_search(&file, "rnd-fpr", 0, 60, &out);
-    assert!(matches!(status, Status::Solved(_)));
-    assert!(nodes > 1 && edges > 0, "{nodes} nodes");
+    let r = record_search(&file, "rnd-fpr", 0, 60, &out);
+    assert!(matches!(r.status, Status::Solved(_)));
+    assert!(
+        r.nodes > 1 && r.solution_path.len() > 1,
+        "{} nodes",
+        r.nodes
+    );
     let (chunks, blueprint) = read(&out);
     assert!(blueprint, "the default layout is in the file");
     let got = paths(&chunks);
@@ -125,6 +195,8 @@ fn a_solved_search_reads_back_with_its_tree_and_plan() {
         "/scene/objects",
         "/scene/goal",
         "/search/tree",
+        "/search/tree_layout/nodes",
+        "/search/tree_layout/edges",
         "/log",
         "/plan/agent",
         "/plan/objects",
@@ -144,8 +216,24 @@ fn a_solved_search_reads_back_with_its_tree_and_plan() {
         rerun::GraphEdges::descriptor_edges(),
         "iteration",
     );
-    assert_eq!(ids.len(), nodes, "tree nodes = the search's configurations");
-    assert_eq!(es.len(), edges, "tree edges = solved subproblems kept");
+    // The graph ends on the solution's path (the solved configuration has no children).
+    let want: Vec<String> = r.solution_path.iter().map(|i| format!("x{i}")).collect();
+    let got_ids: Vec<String> = ids.iter().map(|g| g.as_str().to_owned()).collect();
+    assert_eq!(got_ids, want, "the graph shows the path to the solution");
+    assert_eq!(
+        es.len(),
+        want.len() - 1,
+        "one edge per solved subproblem on it"
+    );
+    // The layered tree stands for every configuration, one tree with one edge per item.
+    let (points, folded, roots) = layered_tree(&chunks);
+    assert_eq!(
+        points + folded,
+        r.nodes,
+        "shown + folded = the configurations"
+    );
+    assert!(points >= r.solution_path.len());
+    assert_eq!(roots, 1, "items = edges + 1");
     // At the end of plan_time the goal object is in the goal region (y is logged negated).
     let p = puzzle::load(&file).unwrap().puzzle;
     let g = p.goal_object().unwrap();
@@ -168,8 +256,8 @@ fn a_failed_search_is_recorded_completely() {
     let out = tmp("walled-in.rrd");
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/goal-walled-in.toml");
     // Out of time after 2 s: the recording must still be complete.
-    let (nodes, _, status) = record_search(&file, "rnd-fpr", 0, 2, &out);
-    assert!(!matches!(status, Status::Solved(_)));
+    let r = record_search(&file, "rnd-fpr", 0, 2, &out);
+    assert!(!matches!(r.status, Status::Solved(_)));
     let (chunks, _) = read(&out);
     let got = paths(&chunks);
     assert!(
@@ -186,7 +274,14 @@ fn a_failed_search_is_recorded_completely() {
         rerun::GraphNodes::descriptor_node_ids(),
         "iteration",
     );
-    assert_eq!(ids.len(), nodes);
+    assert!(!ids.is_empty() && ids.len() <= r.nodes);
+    let (points, folded, roots) = layered_tree(&chunks);
+    assert_eq!(
+        points + folded,
+        r.nodes,
+        "shown + folded = the configurations"
+    );
+    assert_eq!(roots, 1);
 }
 
 #[test]

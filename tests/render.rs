@@ -158,3 +158,50 @@ fn render_writes_a_png_and_a_gif_of_a_plan() {
     );
     assert!(!other.exists());
 }
+
+/// The pixels where two pictures of one size differ, as (x, y).
+fn differing(a: &image::RgbaImage, b: &image::RgbaImage) -> Vec<(u32, u32)> {
+    a.enumerate_pixels()
+        .filter(|(x, y, p)| b.get_pixel(*x, *y) != *p)
+        .map(|(x, y, _)| (x, y))
+        .collect()
+}
+
+#[test]
+fn stills_are_labelled_with_object_names_and_hum_numbers() {
+    let Some(mut r) = renderer() else { return };
+    let size = [400u32, 300u32];
+    let mut named = |name: &str| {
+        let mut p = puzzle();
+        p.objects[0].name = name.into();
+        subgoal::render::still(&mut r, &p, None, size).expect("renders")
+    };
+    let (unnamed, short, long) = (named(""), named("box"), named("a long name"));
+    // The name is written at the object and nowhere else: the pixels it changes are a small
+    // cluster, wider for a longer name.
+    let d_short = differing(&unnamed, &short);
+    let d_long = differing(&unnamed, &long);
+    assert!(d_short.len() > 20, "{} pixels", d_short.len());
+    let span = |d: &[(u32, u32)]| {
+        let xs = d.iter().map(|p| p.0);
+        xs.clone().max().unwrap_or(0) - xs.min().unwrap_or(0)
+    };
+    assert!(span(&d_short) < 40 && span(&d_long) > span(&d_short));
+    let cx = d_short.iter().map(|p| p.0).sum::<u32>() / d_short.len() as u32;
+    let cx_long = d_long.iter().map(|p| p.0).sum::<u32>() / d_long.len() as u32;
+    assert!(cx.abs_diff(cx_long) <= 3, "both centered on the object");
+    // A Hum subgoal gets its number, the object its name, where they are.
+    let mut p = puzzle();
+    p.hum_subgoals.push(subgoal::puzzle::HumSubgoal {
+        position: [-1.0, 0.4],
+        object: None,
+        grasp: None,
+    });
+    assert_eq!(
+        scene::labels(&p, None),
+        vec![
+            ([1.0, 0.0], "box".to_string()),
+            ([-1.0, 0.4], "1".to_string())
+        ]
+    );
+}

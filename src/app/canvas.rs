@@ -134,6 +134,16 @@ impl egui_wgpu::CallbackTrait for ShapesCallback {
     }
 }
 
+/// Where a primary-button drag that starts in this frame was pressed (screen points); `None`
+/// when none starts, or space is held (a pan).
+fn drag_origin(ui: &egui::Ui, response: &egui::Response, space: bool) -> Option<Pos2> {
+    if !response.drag_started_by(egui::PointerButton::Primary) || space {
+        return None;
+    }
+    ui.input(|i| i.pointer.press_origin())
+        .or(response.interact_pointer_pos())
+}
+
 fn c32(c: crate::render::Rgba) -> Color32 {
     Color32::from_rgba_unmultiplied(
         (c[0] * 255.0) as u8,
@@ -325,25 +335,20 @@ impl Canvas {
         let (space, shift) = ui.input(|i| (i.key_down(egui::Key::Space), i.modifiers.shift));
         let tol = 3.0 / self.view.px_per_m;
         let primary = egui::PointerButton::Primary;
-        if response.drag_started_by(primary) && !space {
-            let origin = ui
-                .input(|i| i.pointer.press_origin())
-                .or(response.interact_pointer_pos());
-            if let Some(o) = origin {
-                let at = self.to_world(o);
-                self.drag = match tool {
-                    Tool::Wall | Tool::Object | Tool::Goal => {
-                        let start = self.place_point(doc, at, &Selected::none());
-                        Some(Drag::Create {
-                            tool,
-                            start,
-                            now: start,
-                        })
-                    }
-                    Tool::Select => self.start_select_drag(doc, selection, o, at, tol, shift),
-                    _ => None,
-                };
-            }
+        if let Some(o) = drag_origin(ui, response, space) {
+            let at = self.to_world(o);
+            self.drag = match tool {
+                Tool::Wall | Tool::Object | Tool::Goal => {
+                    let start = self.place_point(doc, at, &Selected::none());
+                    Some(Drag::Create {
+                        tool,
+                        start,
+                        now: start,
+                    })
+                }
+                Tool::Select => self.start_select_drag(doc, selection, o, at, tol, shift),
+                _ => None,
+            };
         }
         if let (Some(drag), Some(p)) = (self.drag, response.interact_pointer_pos()) {
             let at = self.to_world(p);
@@ -458,18 +463,13 @@ impl Canvas {
         let space = ui.input(|i| i.key_down(egui::Key::Space));
         let primary = egui::PointerButton::Primary;
         let tol = 3.0 / self.view.px_per_m;
-        if response.drag_started_by(primary) && !space {
-            let origin = ui
-                .input(|i| i.pointer.press_origin())
-                .or(response.interact_pointer_pos());
-            if let Some(o) = origin {
-                let at = self.to_world(o);
-                let a = d.demo.agent();
-                let r = d.demo.puzzle().agent.radius;
-                if (at[0] - a[0]).hypot(at[1] - a[1]) <= r + tol {
-                    d.checkpoint();
-                    d.grab = Some([a[0] - at[0], a[1] - at[1]]);
-                }
+        if let Some(o) = drag_origin(ui, response, space) {
+            let at = self.to_world(o);
+            let a = d.demo.agent();
+            let r = d.demo.puzzle().agent.radius;
+            if (at[0] - a[0]).hypot(at[1] - a[1]) <= r + tol {
+                d.checkpoint();
+                d.grab = Some([a[0] - at[0], a[1] - at[1]]);
             }
         }
         if let (Some(g), Some(p)) = (d.grab, response.interact_pointer_pos()) {
@@ -632,13 +632,11 @@ impl Canvas {
         ));
         let font = egui::FontId::proportional(12.0);
         for (at, text) in &scene.labels {
-            painter.text(
-                self.to_screen(*at),
-                egui::Align2::CENTER_CENTER,
-                text,
-                font.clone(),
-                Color32::BLACK,
-            );
+            // Dark on a light plate, readable over dark objects too.
+            let galley = painter.layout_no_wrap(text.clone(), font.clone(), Color32::BLACK);
+            let r = egui::Align2::CENTER_CENTER.anchor_size(self.to_screen(*at), galley.size());
+            painter.rect_filled(r.expand(1.5), 3.0, Color32::from_white_alpha(190));
+            painter.galley(r.min, galley, Color32::BLACK);
         }
         let p = doc.puzzle();
         for pr in scene.problems {

@@ -9,12 +9,6 @@ impl EditorApp {
     pub(super) fn scene_shapes(&self) -> (Vec<Instance>, bool, Labels) {
         let p = self.edit.doc.puzzle();
         let m = 1.0 / self.edit.canvas.view.px_per_m;
-        let mut labels: Labels = p
-            .hum_subgoals
-            .iter()
-            .enumerate()
-            .map(|(i, h)| (h.position, format!("{}", i + 1)))
-            .collect();
         if let Some(d) = self
             .edit
             .demo
@@ -29,25 +23,31 @@ impl EditorApp {
                 .flat_map(|s| s.path().iter().copied())
                 .collect();
             let path = scene::path(&trace, scene::PLAN_PATH, 2.0, m);
-            let labels = d
-                .demo
-                .hum_subgoals(d.every_object)
-                .iter()
-                .enumerate()
-                .map(|(i, h)| (h.position, format!("H{}", i + 1)))
-                .collect();
             let pose = d.demo.pose();
+            let mut labels = scene::labels(p, Some(&pose));
+            labels.extend(
+                d.demo
+                    .hum_subgoals(d.every_object)
+                    .iter()
+                    .enumerate()
+                    // Below the place, clear of the object's name at its center.
+                    .map(|(i, h)| {
+                        let at = [h.position[0], h.position[1] - 16.0 * m];
+                        (at, format!("H{}", i + 1))
+                    }),
+            );
             return (scene::puzzle_over(p, Some(&pose), m, path), false, labels);
         }
         if let Some(pb) = self.session.playback.as_ref().filter(|pb| pb.active) {
             let (pose, trace) = pb.pose();
             let path = scene::path(&trace, scene::PLAN_PATH, 3.0, m);
+            let labels = scene::labels(p, Some(&pose));
             return (scene::puzzle_over(p, Some(&pose), m, path), false, labels);
         }
         let session = &self.session;
         let stepper = session.stepper.as_ref().filter(|_| session.current(p));
         let Some(st) = stepper else {
-            return (scene::puzzle(p, None, m), true, labels);
+            return (scene::puzzle(p, None, m), true, scene::labels(p, None));
         };
         let shown = session.view_node.filter(|n| *n < st.nodes.len());
         let focus = shown.or(st.last_selected).filter(|n| *n < st.nodes.len());
@@ -98,6 +98,7 @@ impl EditorApp {
         let pose = shown.map(|n| crate::state::Pose::from(st.nodes[n].state.clone()));
         let mut s = scene::puzzle_over(p, pose.as_ref(), m, under);
         s.extend(over);
+        let mut labels: Labels = scene::labels(p, pose.as_ref());
         if let Some(n) = shown {
             let a = st.nodes[n].state.agent;
             labels.push(([a.x, a.y], format!("x{n}")));

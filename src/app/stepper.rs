@@ -435,7 +435,10 @@ impl Worker {
     /// the UI is gone.
     fn step(&mut self) -> bool {
         let (t0, held) = (Instant::now(), self.gate.held());
-        let events = self.search.step();
+        let Some(events) = self.search.turn() else {
+            self.running = false;
+            return self.report(Vec::new(), None, false);
+        };
         self.elapsed += t0.elapsed().saturating_sub(self.gate.held() - held);
         if *self.search.status() != Status::Running || self.elapsed >= self.until {
             self.running = false;

@@ -141,18 +141,16 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let interrupted = super::interrupt::flag();
     // Polled inside every query: the timeout and Ctrl-C take effect within milliseconds.
     search.set_stop(Stop::at(Some(deadline)).with_cancel(interrupted.clone()));
-    while *search.status() == Status::Running && !search.stop().stopped() {
-        for e in search.step() {
-            if args.verbose {
-                eprintln!(
-                    "[{:8.3} s] {}",
-                    t0.elapsed().as_secs_f64(),
-                    e.describe(&names)
-                );
-            }
-            super::recording::event(&mut recorder, &e, search.nodes())?;
+    search.run_observed(|e, nodes| {
+        if args.verbose {
+            eprintln!(
+                "[{:8.3} s] {}",
+                t0.elapsed().as_secs_f64(),
+                e.describe(&names)
+            );
         }
-    }
+        super::recording::event(&mut recorder, e, nodes)
+    })?;
     let mut status = search.status().clone();
     let search_secs = t0.elapsed().as_secs_f64();
     // The plan optimizer (docs/planner.md), with a budget of its own as long as the search's.

@@ -44,7 +44,8 @@ impl Segment {
         self.path()
             .windows(2)
             .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
-            .sum()
+            // From +0.0: a float `sum` of nothing is -0.0, which prints as "-0.00 m".
+            .fold(0.0, |a, b| a + b)
     }
 }
 
@@ -72,7 +73,10 @@ impl Plan {
 
     /// Total agent path length, meters.
     pub fn length(&self) -> f64 {
-        self.segments.iter().map(Segment::length).sum()
+        self.segments
+            .iter()
+            .map(Segment::length)
+            .fold(0.0, |a, b| a + b)
     }
 
     /// Number of carries (pick-place actions).
@@ -146,5 +150,17 @@ impl Plan {
     pub fn save(&self, path: &Path) -> Result<(), LoadError> {
         crate::fsutil::write_atomic(path, self.to_json_string().as_bytes())
             .map_err(|e| LoadError::file(path, format!("cannot write: {e}")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_empty_plan_is_zero_meters_long_not_minus_zero() {
+        let p = Plan::new("empty");
+        assert!(p.length().is_sign_positive());
+        assert_eq!(format!("{:.2}", p.length()), "0.00");
     }
 }

@@ -4,9 +4,11 @@
 //! a recording holds, by entity path:
 //!
 //! - `scene/walls`, `scene/objects`, `scene/goal`, `scene/hum` (static): the puzzle at its start.
-//! - `search/tree`: the list of configurations as graph nodes (`x0`, `x1`, ...) with directed
-//!   edges for solved subproblems, laid out as a tidy tree; labels give s(x), the visit count
-//!   and the number of failed subproblems; colours the status.
+//! - `search/tree_layout/*`: the whole tree as a layered picture in a 2D view of its own, wide
+//!   sibling lists folded into a count; `search/tree`: the path to the selected configuration
+//!   and its children as graph nodes (`x0`, `x1`, ...) with directed edges for solved
+//!   subproblems. Labels give s(x), the visit count and the number of failed
+//!   subproblems; colours the status.
 //! - On the sequence timeline `iteration`: `search/selected/*` (the expanded configuration),
 //!   `search/candidates/raw` and `search/candidates/kept` (the subgoals), `search/btl_density`
 //!   (Btl only), `search/subproblems/solved` (trajectories) and `search/subproblems/failed`
@@ -17,15 +19,17 @@
 //! Rerun's 2D views have y pointing down, so every position is logged with y negated: the
 //! picture is upright, and a hovered point shows (x, -y).
 
+mod fold;
 mod layout;
 mod shapes;
+mod tree;
 
 use std::path::Path;
 
-use rerun::blueprint::components::PanelState;
+use rerun::blueprint::components::{PanelState, PlayState};
 use rerun::blueprint::{
-    Blueprint, BlueprintActivation, GraphView, Horizontal, Spatial2DView, TextLogView, TimePanel,
-    Vertical,
+    Blueprint, BlueprintActivation, BlueprintPanel, GraphView, Horizontal, SelectionPanel,
+    Spatial2DView, TextLogView, TimePanel, Vertical,
 };
 use rerun::{Color, RecordingStream};
 
@@ -35,8 +39,10 @@ use crate::puzzle::Puzzle;
 use crate::search::{Failure, Method, Node, Proposal, SearchEvent, Status};
 use crate::state::State;
 use crate::subgoals::DensityGrid;
+pub use fold::{Folded, Item, fold};
 pub use layout::tidy;
 use shapes::{disk, rounded_box, rounded_box_at, to_screen};
+pub use tree::{FOLD_LIMIT, GRAPH_CHILDREN};
 
 /// Errors of writing a recording.
 #[derive(Debug, thiserror::Error)]
@@ -80,6 +86,8 @@ pub struct Recorder {
     failed_points: Vec<[f32; 2]>,
     failed_labels: Vec<String>,
     solution: Option<usize>,
+    /// The configuration expanded last.
+    selected: Option<usize>,
     finished: bool,
 }
 
@@ -113,6 +121,7 @@ impl Recorder {
             failed_points: Vec::new(),
             failed_labels: Vec::new(),
             solution: None,
+            selected: None,
             finished: false,
         };
         r.blueprint()?;
@@ -137,20 +146,31 @@ impl Recorder {
             "/plan/**",
         ]);
         let right = Vertical::new([
-            GraphView::new("search tree")
-                .with_origin("/search/tree")
+            Spatial2DView::new("search tree")
+                .with_origin("/search/tree_layout")
                 .into(),
-            TextLogView::new("log").with_origin("/log").into(),
+            Horizontal::new([
+                GraphView::new("path to the selected configuration")
+                    .with_origin("/search/tree")
+                    .into(),
+                TextLogView::new("log").with_origin("/log").into(),
+            ])
+            .into(),
         ])
         .with_row_shares([0.6, 0.4]);
         Blueprint::new(
             Horizontal::new([scene.into(), right.into()]).with_column_shares([0.55, 0.45]),
         )
+        // Opened at the end of the search (the whole tree, the plan); the time panel scrubs
+        // back. The side panels start folded so that the views get the window.
         .with_time_panel(
             TimePanel::new()
                 .with_state(PanelState::Expanded)
-                .with_timeline("iteration"),
+                .with_timeline("iteration")
+                .with_play_state(PlayState::Following),
         )
+        .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
         .with_auto_views(false)
         .send(
             &self.rec,
@@ -292,73 +312,6 @@ impl Recorder {
         Ok(())
     }
 
-    fn on_solution_path(&self, nodes: &[Node]) -> Vec<bool> {
-        let mut on = vec![false; nodes.len()];
-        let mut at = self.solution;
-        while let Some(i) = at {
-            if i >= on.len() {
-                break;
-            }
-            on[i] = true;
-            at = nodes[i].parent.as_ref().map(|p| p.0);
-        }
-        on
-    }
-
-    fn tree(&self, nodes: &[Node]) -> Result<(), RecordError> {
-        let parent: Vec<Option<usize>> = nodes
-            .iter()
-            .map(|n| n.parent.as_ref().map(|p| p.0))
-            .collect();
-        let pos = tidy(&parent, 1.0, 1.5);
-        let on_path = self.on_solution_path(nodes);
-        let ids: Vec<String> = (0..nodes.len()).map(|i| format!("x{i}")).collect();
-        let labels: Vec<String> = nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| {
-                let f = self.failed.get(i).copied().unwrap_or(0);
-                if f > 0 {
-                    format!("x{i} s={} v={} failed {f}", n.score, n.visits)
-                } else {
-                    format!("x{i} s={} v={}", n.score, n.visits)
-                }
-            })
-            .collect();
-        let colors: Vec<Color> = nodes
-            .iter()
-            .enumerate()
-            .map(|(i, n)| {
-                if on_path[i] {
-                    pal(palette::NODE_SOLUTION)
-                } else if n.visits >= 2 {
-                    pal(palette::NODE_DONE)
-                } else if n.visits == 1 {
-                    pal(palette::NODE_VISITED)
-                } else {
-                    pal(palette::NODE_OPEN)
-                }
-            })
-            .collect();
-        let positions: Vec<[f32; 2]> = pos.iter().map(|p| [p[0] * 120.0, p[1] * 60.0]).collect();
-        self.log(
-            "search/tree",
-            &rerun::GraphNodes::new(ids.clone())
-                .with_positions(positions)
-                .with_labels(labels)
-                .with_colors(colors),
-        )?;
-        let edges: Vec<(String, String)> = parent
-            .iter()
-            .enumerate()
-            .filter_map(|(i, p)| p.map(|p| (ids[p].clone(), ids[i].clone())))
-            .collect();
-        self.log(
-            "search/tree",
-            &rerun::GraphEdges::new(edges).with_directed_edges(),
-        )
-    }
-
     /// Records one event; `nodes` is the search's list after the event.
     pub fn on_event(&mut self, e: &SearchEvent, nodes: &[Node]) -> Result<(), RecordError> {
         if self.failed.len() < nodes.len() {
@@ -367,6 +320,7 @@ impl Recorder {
         if let SearchEvent::NodeSelected { node, .. } = e {
             self.flush_iteration(nodes, false)?;
             self.iteration += 1;
+            self.selected = Some(*node);
             self.rec.set_time_sequence("iteration", self.iteration);
             if let Some(n) = nodes.get(*node) {
                 self.state("search/selected", &n.state)?;

@@ -9,6 +9,7 @@ mod offscreen;
 mod picture;
 mod pipeline;
 pub mod scene;
+pub mod text;
 mod view;
 
 pub use crate::state::Pose;

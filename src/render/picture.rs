@@ -1,4 +1,5 @@
-//! Pictures of a puzzle and its plan: a still PNG, or the plan as an animated GIF.
+//! Pictures of a puzzle and its plan: a still PNG, or the plan as an animated GIF, labelled as
+//! the editor labels its canvas (object names, Hum numbers).
 
 use std::path::Path;
 
@@ -9,6 +10,7 @@ use super::RenderError;
 use super::instance::Instance;
 use super::offscreen::Offscreen;
 use super::scene::{self, PLAN_PATH};
+use super::text;
 use super::view::View;
 use crate::plan::{Plan, timeline};
 use crate::puzzle::Puzzle;
@@ -48,7 +50,9 @@ pub fn still(
             (pose, trace)
         }
     };
-    r.render(&view, size, &shapes(p, &pose, &trace, &view))
+    let mut img = r.render(&view, size, &shapes(p, &pose, &trace, &view))?;
+    text::draw_labels(&mut img, &view, &scene::labels(p, Some(&pose)));
+    Ok(img)
 }
 
 /// How a plan is animated.
@@ -136,7 +140,8 @@ pub fn write_gif(
         enc.set_repeat(Repeat::Infinite)
             .map_err(|e| err(e.to_string()))?;
         for (k, (pose, trace)) in frames.iter().enumerate() {
-            let img = r.render(&view, o.size, &shapes(p, pose, trace, &view))?;
+            let mut img = r.render(&view, o.size, &shapes(p, pose, trace, &view))?;
+            text::draw_labels(&mut img, &view, &scene::labels(p, Some(pose)));
             // Hold the last frame a second before the loop starts again.
             let d = if k + 1 == frames.len() {
                 Delay::from_numer_denom_ms(1000, 1)

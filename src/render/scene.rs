@@ -75,6 +75,22 @@ pub fn puzzle_over(
     s
 }
 
+/// The labels written over a puzzle in pose `pose` (the start if `None`), as the editor shows
+/// them: each object's name at its center, each Hum subgoal's number (from 1) on its marker.
+/// Points in meters.
+pub fn labels(p: &Puzzle, pose: Option<&Pose>) -> Vec<([f64; 2], String)> {
+    let objects = p.objects.iter().enumerate().map(|(i, o)| {
+        let at = pose.and_then(|q| q.object(i)).unwrap_or(o.shape.center);
+        (at, o.name.clone())
+    });
+    let hum = p
+        .hum_subgoals
+        .iter()
+        .enumerate()
+        .map(|(i, h)| (h.position, format!("{}", i + 1)));
+    objects.chain(hum).collect()
+}
+
 /// Points as `[x, y]` pairs, meters.
 pub fn points(v: &[crate::geometry::Vec2]) -> Vec<[f64; 2]> {
     v.iter().map(|z| [z.x, z.y]).collect()

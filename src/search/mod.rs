@@ -417,19 +417,47 @@ impl ForwardSearch {
         }
     }
 
-    /// Steps until solved, exhausted or `deadline`; calls `on_event` for every event.
+    /// One turn of the run loop every front end shares (the CLI, the bench, the improvement
+    /// rounds and the editor's stepper): `None` once the search has ended (solved, exhausted,
+    /// capped) or its stop has fired, else one [`ForwardSearch::step`] and its events.
+    pub fn turn(&mut self) -> Option<Vec<SearchEvent>> {
+        if self.status != Status::Running || self.late() {
+            return None;
+        }
+        Some(self.step())
+    }
+
+    /// Turns until the search ends or its stop fires, handing `on_event` every event with the
+    /// list L as it stands after the event's step; the first error ends the run and is
+    /// returned.
+    pub fn run_observed<E>(
+        &mut self,
+        mut on_event: impl FnMut(&SearchEvent, &[Node]) -> Result<(), E>,
+    ) -> Result<&Status, E> {
+        while let Some(events) = self.turn() {
+            for e in &events {
+                on_event(e, &self.tree.nodes)?;
+            }
+        }
+        Ok(&self.status)
+    }
+
+    /// Steps until solved, exhausted or `deadline` (added to the search's stop); calls
+    /// `on_event` for every event.
     pub fn run(
         &mut self,
         deadline: Option<Instant>,
         mut on_event: impl FnMut(&SearchEvent),
     ) -> &Status {
         self.set_deadline(deadline);
-        while self.status == Status::Running && !self.late() {
-            for e in self.step() {
-                on_event(&e);
-            }
+        let run = self.run_observed(|e, _| {
+            on_event(e);
+            Ok::<(), std::convert::Infallible>(())
+        });
+        match run {
+            Ok(status) => status,
+            Err(never) => match never {},
         }
-        &self.status
     }
 }
 

@@ -286,6 +286,10 @@ fn autosaved_work_is_offered_after_the_window_is_dropped_unsaved_and_restores() 
     let mut h = open(&config);
     let offer = h.state().recovery_offer().expect("an offer").puzzle.clone();
     assert_eq!(offer, edited);
+    // Shortcuts wait for the answer: R does not start a demonstration under the dialog.
+    h.key_press(Key::R);
+    h.run_steps(2);
+    assert!(!h.state().edit.demonstrating());
     h.get_by_label("Restore").click();
     h.run_steps(2);
     assert_eq!(h.state().edit.doc.puzzle(), &edited);
