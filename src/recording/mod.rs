@@ -39,10 +39,8 @@ use crate::puzzle::Puzzle;
 use crate::search::{Failure, Method, Node, Proposal, SearchEvent, Status};
 use crate::state::State;
 use crate::subgoals::DensityGrid;
-pub use fold::{Folded, Item, fold};
 pub use layout::tidy;
 use shapes::{disk, rounded_box, rounded_box_at, to_screen};
-pub use tree::{FOLD_LIMIT, GRAPH_CHILDREN};
 
 /// Errors of writing a recording.
 #[derive(Debug, thiserror::Error)]

@@ -17,6 +17,18 @@ use rerun::components::Radius;
 use super::fold::{Item, fold};
 use super::{RecordError, Recorder, pal, tidy};
 
+use crate::palette;
+use crate::search::Node;
+
+/// Children shown under one configuration in the layered tree before the rest are folded.
+pub const FOLD_LIMIT: usize = 5;
+
+/// Children of the focused configuration shown in the graph of its path.
+pub const GRAPH_CHILDREN: usize = 24;
+
+/// Width per height the layered tree is stretched to (the view's shape in the default layout).
+pub const ASPECT: f32 = 1.2;
+
 /// Positions for the focus graph: the first `path` items (the path from the root) in a snake
 /// of rows about as many as its columns (left to right, then right to left, ...), and the rest
 /// (the focus's children) in rows of the same width beneath. Graph-view units.
@@ -38,17 +50,6 @@ fn snake(path: usize, all: usize) -> Vec<[f32; 2]> {
         })
         .collect()
 }
-use crate::palette;
-use crate::search::Node;
-
-/// Children shown under one configuration in the layered tree before the rest are folded.
-pub const FOLD_LIMIT: usize = 5;
-
-/// Children of the focused configuration shown in the graph of its path.
-pub const GRAPH_CHILDREN: usize = 24;
-
-/// Width per height the layered tree is stretched to (the view's shape in the default layout).
-pub const ASPECT: f32 = 1.2;
 
 impl Recorder {
     /// Whether each configuration lies on the path from the root to `to`.
@@ -93,16 +94,44 @@ impl Recorder {
 
     /// Logs the layered tree and the graph of the focused path.
     pub(super) fn tree(&self, nodes: &[Node]) -> Result<(), RecordError> {
-        self.layered_tree(nodes)?;
-        self.focus_graph(nodes)
+        let solution = Self::path_to(nodes, self.solution);
+        let focus = self.focus(nodes);
+        self.layered_tree(nodes, &solution, focus)?;
+        self.focus_graph(nodes, &solution, focus)
     }
 
-    fn layered_tree(&self, nodes: &[Node]) -> Result<(), RecordError> {
+    /// Points at `at` with their labels, shown or only on hover.
+    fn labelled_points(
+        &self,
+        path: &str,
+        at: Vec<[f32; 2]>,
+        colors: Vec<Color>,
+        radius_ui: f32,
+        labels: Vec<String>,
+        show: bool,
+    ) -> Result<(), RecordError> {
+        self.log(
+            path,
+            &rerun::Points2D::new(at)
+                .with_colors(colors)
+                .with_radii([Radius::new_ui_points(radius_ui)])
+                .with_labels(labels)
+                .with_show_labels(show),
+        )
+    }
+
+    /// `solution`: whether each configuration is on the solution's path; `focus`: see
+    /// [`Recorder::focus`].
+    fn layered_tree(
+        &self,
+        nodes: &[Node],
+        solution: &[bool],
+        focus: Option<usize>,
+    ) -> Result<(), RecordError> {
         let parent: Vec<Option<usize>> = nodes
             .iter()
             .map(|n| n.parent.as_ref().map(|p| p.0))
             .collect();
-        let solution = Self::path_to(nodes, self.solution);
         let selected = Self::path_to(nodes, self.selected);
         let keep: Vec<bool> = solution
             .iter()
@@ -150,7 +179,7 @@ impl Recorder {
                     pts.push(pos[k]);
                     colors.push(Self::node_color(n, solution[i]));
                     labels.push(self.node_label(i, n));
-                    if i == 0 || Some(i) == self.focus(nodes) {
+                    if i == 0 || Some(i) == focus {
                         mark_pts.push(pos[k]);
                         mark_labels.push(format!("x{i}"));
                     }
@@ -165,38 +194,37 @@ impl Recorder {
                 }
             }
         }
-        self.log(
-            "search/tree_layout/nodes",
-            &rerun::Points2D::new(pts)
-                .with_colors(colors)
-                .with_radii([Radius::new_ui_points(3.5)])
-                .with_labels(labels)
-                .with_show_labels(false),
-        )?;
-        self.log(
+        self.labelled_points("search/tree_layout/nodes", pts, colors, 3.5, labels, false)?;
+        let grey = vec![pal(palette::APPROACH_PATH)];
+        self.labelled_points(
             "search/tree_layout/folds",
-            &rerun::Points2D::new(fold_pts)
-                .with_colors([pal(palette::APPROACH_PATH)])
-                .with_radii([Radius::new_ui_points(2.5)])
-                .with_labels(fold_labels)
-                .with_show_labels(true),
+            fold_pts,
+            grey,
+            2.5,
+            fold_labels,
+            true,
         )?;
-        self.log(
+        let ink = vec![pal(palette::EDGE)];
+        self.labelled_points(
             "search/tree_layout/marks",
-            &rerun::Points2D::new(mark_pts)
-                .with_colors([pal(palette::EDGE)])
-                .with_radii([Radius::new_ui_points(5.0)])
-                .with_labels(mark_labels)
-                .with_show_labels(true),
+            mark_pts,
+            ink,
+            5.0,
+            mark_labels,
+            true,
         )
     }
 
     /// The path from the root to the focused configuration and that configuration's first
     /// [`GRAPH_CHILDREN`] children, as graph nodes with directed edges.
-    fn focus_graph(&self, nodes: &[Node]) -> Result<(), RecordError> {
-        let focus = self.focus(nodes).or((!nodes.is_empty()).then_some(0));
+    fn focus_graph(
+        &self,
+        nodes: &[Node],
+        solution: &[bool],
+        focus: Option<usize>,
+    ) -> Result<(), RecordError> {
+        let focus = focus.or((!nodes.is_empty()).then_some(0));
         let on_path = Self::path_to(nodes, focus);
-        let solution = Self::path_to(nodes, self.solution);
         let mut shown: Vec<usize> = (0..nodes.len()).filter(|&i| on_path[i]).collect();
         if let Some(f) = focus {
             shown.extend(

@@ -14,8 +14,11 @@ pub const LABEL_PX: f32 = 13.0;
 const INK: [u8; 3] = [20, 20, 24];
 const HALO: [u8; 3] = [250, 250, 246];
 
-fn font() -> Option<FontRef<'static>> {
-    FontRef::try_from_slice(epaint_default_fonts::UBUNTU_LIGHT).ok()
+/// The font, parsed once for the process (a GIF writes its labels on every frame).
+fn font() -> Option<&'static FontRef<'static>> {
+    static FONT: std::sync::OnceLock<Option<FontRef<'static>>> = std::sync::OnceLock::new();
+    FONT.get_or_init(|| FontRef::try_from_slice(epaint_default_fonts::UBUNTU_LIGHT).ok())
+        .as_ref()
 }
 
 /// Blends `color` over the pixel at (x, y) with coverage `a` (0..=1); outside the image nothing.
@@ -81,7 +84,7 @@ fn coverage(
 /// Writes `text` centered on `center` (image pixels), `px` pixels high.
 pub fn draw_text(img: &mut RgbaImage, text: &str, center: [f32; 2], px: f32) {
     let Some(f) = font() else { return };
-    let Some((cov, w, h, [ox, oy])) = coverage(&f, text, px, center) else {
+    let Some((cov, w, h, [ox, oy])) = coverage(f, text, px, center) else {
         return;
     };
     // The halo: the letters grown by a pixel and a half.
