@@ -381,7 +381,7 @@ fn a_stopped_motion_query_says_stopped_not_no_path() {
     // whole west half.
     let (from, to) = (Vec2::new(-6.0, 0.0), Vec2::new(6.0, 0.0));
     let raised = Arc::new(AtomicBool::new(true));
-    for planner in [Planner::Lattice, Planner::RrtConnect] {
+    for planner in [Planner::Exact, Planner::Lattice, Planner::RrtConnect] {
         let cfg = MotionConfig {
             planner,
             ..MotionConfig::default()
@@ -445,7 +445,10 @@ fn a_stopped_motion_query_says_stopped_not_no_path() {
 /// cut short (the first step, unstopped, decides the original problem from x0 after a full
 /// search of half the hall).
 fn step_is_cut_short(stop: subgoal::stop::Stop) {
-    let cfg = SearchConfig::default();
+    // The lattice planner, whose proof that the halves are apart is a search of half the hall:
+    // the exact planner proves it in a few expansions, before any stop is read.
+    let mut cfg = SearchConfig::default();
+    cfg.sub.motion.planner = subgoal::motion::Planner::Lattice;
     let mut s = ForwardSearch::new(split_hall(), cfg, 0);
     s.set_stop(stop);
     let events = s.step();

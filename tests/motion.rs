@@ -33,31 +33,44 @@ fn as_plan(path: &[Vec2], carry: Option<(&str, Vec2)>) -> Plan {
     }
 }
 
-#[test]
-fn lattice_takes_the_agent_through_the_keyhole() {
-    let p = puzzle::load(&common::own("keyhole")).expect("loads").puzzle;
-    let w = World::new(&p);
-    let mut rng = ChaCha8Rng::seed_from_u64(1);
-    let goal = Vec2::new(1.0, -1.5);
-    let path = motion::plan(
-        &w,
-        &objects(&p),
-        Mover::Free,
-        Vec2::from(p.agent.start),
-        goal,
-        &MotionConfig::default(),
-        &subgoal::stop::Stop::never(),
-        &mut rng,
-    )
-    .expect("path");
-    assert_eq!(*path.last().expect("non-empty"), goal);
-    validate_motion(&p, &as_plan(&path, None)).unwrap_or_else(|e| panic!("{e}"));
-    // It went through the gap, at y = -0.2 exactly.
-    assert!(path.iter().any(|q| (q.y + 0.2).abs() < 1e-9), "{path:?}");
+fn with(planner: Planner) -> MotionConfig {
+    MotionConfig {
+        planner,
+        ..MotionConfig::default()
+    }
 }
 
 #[test]
-fn lattice_carries_the_cube_level_through_the_keyhole() {
+fn both_planners_take_the_agent_through_the_keyhole() {
+    let p = puzzle::load(&common::own("keyhole")).expect("loads").puzzle;
+    let w = World::new(&p);
+    let goal = Vec2::new(1.0, -1.5);
+    for planner in [Planner::Exact, Planner::Lattice] {
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let path = motion::plan(
+            &w,
+            &objects(&p),
+            Mover::Free,
+            Vec2::from(p.agent.start),
+            goal,
+            &with(planner),
+            &subgoal::stop::Stop::never(),
+            &mut rng,
+        )
+        .expect("path");
+        assert_eq!(*path.last().expect("non-empty"), goal);
+        validate_motion(&p, &as_plan(&path, None)).unwrap_or_else(|e| panic!("{e}"));
+        // It went through the gap, whose free line is y = -0.2 (the exact planner's channel is
+        // the model's tolerance wide).
+        assert!(
+            path.iter().any(|q| (q.y + 0.2).abs() < 1e-4 && q.x > 0.0),
+            "{planner:?}: {path:?}"
+        );
+    }
+}
+
+#[test]
+fn both_planners_carry_the_cube_level_through_the_keyhole() {
     let p = puzzle::load(&common::own("keyhole")).expect("loads").puzzle;
     let w = World::new(&p);
     let mut os = objects(&p);
@@ -69,24 +82,26 @@ fn lattice_carries_the_cube_level_through_the_keyhole() {
         offset: os[0] - agent,
     };
     assert!(w.touches(agent, 0, os[0]));
-    let mut rng = ChaCha8Rng::seed_from_u64(2);
     let goal = Vec2::new(1.5, -0.2);
-    let path = motion::plan(
-        &w,
-        &os,
-        Mover::Carry(grasp),
-        agent,
-        goal,
-        &MotionConfig::default(),
-        &subgoal::stop::Stop::never(),
-        &mut rng,
-    )
-    .expect("path");
-    let mut moved = p.clone();
-    moved.objects[0].shape.center = os[0].to_array();
-    moved.agent.start = agent.to_array();
-    validate_motion(&moved, &as_plan(&path, Some(("cube", grasp.offset))))
-        .unwrap_or_else(|e| panic!("{e}"));
+    for planner in [Planner::Exact, Planner::Lattice] {
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        let path = motion::plan(
+            &w,
+            &os,
+            Mover::Carry(grasp),
+            agent,
+            goal,
+            &with(planner),
+            &subgoal::stop::Stop::never(),
+            &mut rng,
+        )
+        .expect("path");
+        let mut moved = p.clone();
+        moved.objects[0].shape.center = os[0].to_array();
+        moved.agent.start = agent.to_array();
+        validate_motion(&moved, &as_plan(&path, Some(("cube", grasp.offset))))
+            .unwrap_or_else(|e| panic!("{planner:?}: {e}"));
+    }
 }
 
 #[test]
@@ -105,21 +120,23 @@ fn unreachable_goal_is_reported_not_hung() {
         object: 0,
         offset: os[0] - agent,
     };
-    let r = motion::plan(
-        &w,
-        &os,
-        Mover::Carry(grasp),
-        agent,
-        Vec2::new(1.5, 1.5),
-        &MotionConfig::default(),
-        &subgoal::stop::Stop::never(),
-        &mut rng,
-    );
-    assert_eq!(r, Err(motion::MotionFailure::NoPath));
+    for planner in [Planner::Exact, Planner::Lattice] {
+        let r = motion::plan(
+            &w,
+            &os,
+            Mover::Carry(grasp),
+            agent,
+            Vec2::new(1.5, 1.5),
+            &with(planner),
+            &subgoal::stop::Stop::never(),
+            &mut rng,
+        );
+        assert_eq!(r, Err(motion::MotionFailure::NoPath), "{planner:?}");
+    }
 }
 
 #[test]
-fn benchmark_maze_agent_paths_validate_with_both_planners() {
+fn benchmark_maze_agent_paths_validate_with_every_planner() {
     let Some(dir) = common::benchmarks() else {
         return;
     };
@@ -130,11 +147,8 @@ fn benchmark_maze_agent_paths_validate_with_both_planners() {
     let os = objects(&p);
     let start = Vec2::from(p.agent.start);
     let goal = Vec2::new(-1.5, 1.5);
-    for planner in [Planner::Lattice, Planner::RrtConnect] {
-        let cfg = MotionConfig {
-            planner,
-            ..MotionConfig::default()
-        };
+    for planner in [Planner::Exact, Planner::Lattice, Planner::RrtConnect] {
+        let cfg = with(planner);
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         if let Ok(path) = motion::plan(
             &w,
@@ -152,7 +166,7 @@ fn benchmark_maze_agent_paths_validate_with_both_planners() {
             assert_eq!(
                 planner,
                 Planner::RrtConnect,
-                "the lattice planner must find the maze path"
+                "the exact and lattice planners must find the maze path"
             );
         }
     }

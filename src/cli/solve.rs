@@ -42,7 +42,7 @@ pub struct Args {
     #[arg(long, default_value_t = 60.0)]
     timeout: f64,
     /// Motion planner: lattice (exact, scene-aligned) or rrt (RRT-Connect).
-    #[arg(long, value_enum, default_value_t = Planner::Lattice)]
+    #[arg(long, value_enum, default_value_t = Planner::Exact)]
     planner: Planner,
     /// A demonstration file with Hum subgoals for the scene (see docs/puzzle-format.md).
     #[arg(long)]

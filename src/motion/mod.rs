@@ -1,19 +1,23 @@
 //! Motion planning for the free agent and for the agent carrying an object, on the exact
 //! configuration space ([`CSpace`]).
 //!
-//! Two planners: the lattice planner (default; A* on scene-aligned lattices, reliable in
-//! passages exactly as wide as the mover) and RRT-Connect (the paper's planner). Both check
-//! every edge exactly and shortcut their paths.
+//! Three planners: the exact planner (default; shortest paths over the tangent graph of the
+//! C-obstacles, complete for any geometry), the lattice planner (A* on scene-aligned lattices)
+//! and RRT-Connect (the paper's planner). All check every edge exactly.
 
 mod cspace;
+mod exact;
 mod lattice;
 mod polygon;
+mod roadmap;
 mod rrt;
 mod shortcut;
 
 pub use cspace::{CObstacle, CSpace, PLAN_MARGIN};
+pub use exact::{ExactConfig, ExactOutcome, exact_path, exact_path_in};
 pub use lattice::{LatticeConfig, NEIGHBOURS_8, lattice_path};
 pub use polygon::Polygon;
+pub use roadmap::Roadmap;
 pub use rrt::{RrtConfig, rrt_connect};
 pub use shortcut::{length, shortcut};
 
@@ -22,11 +26,13 @@ use rand::Rng;
 use crate::geometry::{Mover, Vec2, World};
 use crate::stop::Stop;
 
-/// Which motion planner to use; named `lattice` and `rrt` on the command line.
+/// Which motion planner to use; named `exact`, `lattice` and `rrt` on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Planner {
-    /// A* on scene-aligned lattices.
+    /// Shortest paths over the tangent graph of the C-obstacles.
     #[default]
+    Exact,
+    /// A* on scene-aligned lattices.
     Lattice,
     /// Bi-directional RRT.
     #[value(name = "rrt")]
@@ -37,6 +43,7 @@ pub enum Planner {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct MotionConfig {
     pub planner: Planner,
+    pub exact: ExactConfig,
     pub lattice: LatticeConfig,
     pub rrt: RrtConfig,
 }
@@ -118,15 +125,24 @@ pub fn plan_in(
     if !cs.is_free(goal) {
         return Err(MotionFailure::GoalInCollision);
     }
-    let path = match cfg.planner {
-        Planner::Lattice => {
-            let mut origins = vec![Vec2::ZERO];
-            if let Mover::Carry(g) = mover {
-                // Put the carried object's center on lattice points too.
-                origins.push(-g.offset);
-            }
-            lattice_path(cs, start, goal, &origins, &cfg.lattice, stop)
+    let lattice = || {
+        let mut origins = vec![Vec2::ZERO];
+        if let Mover::Carry(g) = mover {
+            // Put the carried object's center on lattice points too.
+            origins.push(-g.offset);
         }
+        lattice_path(cs, start, goal, &origins, &cfg.lattice, stop)
+    };
+    let path = match cfg.planner {
+        Planner::Exact => match exact_path(cs, start, goal, &cfg.exact, stop) {
+            ExactOutcome::Found(p) => Some(p),
+            ExactOutcome::NoPath | ExactOutcome::Budget => return Err(MotionFailure::NoPath),
+            ExactOutcome::Stopped => return Err(MotionFailure::Stopped),
+            // The start or goal penetrates an obstacle by less than the tolerance: the lattice
+            // planner works on the unshrunk model.
+            ExactOutcome::Unsupported => lattice(),
+        },
+        Planner::Lattice => lattice(),
         Planner::RrtConnect => rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, stop, rng),
     };
     match path {

@@ -107,6 +107,49 @@ impl Polygon {
         Self::hull(&pts)
     }
 
+    /// The inner parallel body at distance `d` (meters, `d >= 0`): the points at least `d` inside
+    /// the polygon, i.e. the polygon clipped by each edge's half-plane moved `d` inwards. `None`
+    /// when nothing is left (a polygon thinner than `2 d`, a segment or a point).
+    pub fn shrunk(&self, d: f64) -> Option<Self> {
+        if self.vertices.len() < 3 {
+            return None;
+        }
+        let mut pts = self.vertices.clone();
+        for (a, b) in self.edges() {
+            let e = b - a;
+            let len = e.length();
+            if len <= 0.0 {
+                continue;
+            }
+            // Interior is to the left of a counter-clockwise edge: keep cross(e, p - a) >= d |e|.
+            let side = |p: Vec2| e.perp_dot(p - a) / len - d;
+            let mut kept = Vec::with_capacity(pts.len() + 1);
+            for i in 0..pts.len() {
+                let (p, q) = (pts[i], pts[(i + 1) % pts.len()]);
+                let (sp, sq) = (side(p), side(q));
+                if sp >= 0.0 {
+                    kept.push(p);
+                }
+                if (sp >= 0.0) != (sq >= 0.0) {
+                    kept.push(p + (q - p) * (sp / (sp - sq)));
+                }
+            }
+            pts = kept;
+            if pts.is_empty() {
+                return None;
+            }
+        }
+        let inner = Self::hull(&pts);
+        let area: f64 = {
+            let v = &inner.vertices;
+            (0..v.len())
+                .map(|i| v[i].perp_dot(v[(i + 1) % v.len()]))
+                .sum::<f64>()
+                / 2.0
+        };
+        (inner.vertices.len() >= 3 && area > 0.0).then_some(inner)
+    }
+
     /// The vertices, counter-clockwise.
     pub fn vertices(&self) -> &[Vec2] {
         &self.vertices
@@ -199,6 +242,25 @@ mod tests {
         let d = Vec2::new(1.0, -1.0);
         let c = Vec2::new(1.0, 1.0) + n;
         assert!((sq.segment_distance(c - d, c + d) - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn shrunk_square_and_sliver() {
+        let sq = Polygon::hull(&[
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(0.0, 1.0),
+        ]);
+        let s = sq.shrunk(0.1).unwrap();
+        let (lo, hi) = s.bounds();
+        assert!(
+            (lo - Vec2::splat(0.1)).length() < 1e-12 && (hi - Vec2::splat(0.9)).length() < 1e-12
+        );
+        assert!((s.signed_distance(Vec2::new(2.0, 0.5)) - 1.1).abs() < 1e-12);
+        assert!(sq.shrunk(0.5).is_none());
+        let sliver = Polygon::hull(&[Vec2::ZERO, Vec2::new(1.0, 0.0), Vec2::new(1.0, 1e-6)]);
+        assert!(sliver.shrunk(1e-5).is_none());
     }
 
     #[test]

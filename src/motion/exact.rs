@@ -1,0 +1,309 @@
+//! Exact shortest paths for a translating mover: A* over the tangent graph of the C-obstacles.
+//! The default planner.
+//!
+//! The free space of a translating disk, or of the disk carrying a convex object at a fixed
+//! offset, is the plane minus rounded convex polygons ([`CSpace`]). A shortest path there is a
+//! chain of segments tangent to the obstacles' corner circles and arcs of those circles
+//! ([`super::roadmap`]), so searching that chain is complete (a path is found whenever one
+//! exists in the shrunk model) and optimal (the path found is the shortest, up to the chords
+//! that stand for its arcs, which are shorter than the arcs).
+//!
+//! A search state is a tangent: the circle it leaves with its side and the circle it reaches
+//! with its side, which fixes where it touches both. Leaving a circle, the path turns on it in
+//! the direction its side says, and only within the corner's cone; so each state leads to at
+//! most four tangents per other circle, and to the goal. The heuristic is the straight distance
+//! to the goal. Checks are lazy: a tangent's segment, its end point and the arc before it are
+//! checked when A* pops it, so most queued tangents are never checked. The returned polyline
+//! is checked again on the unshrunk model by [`CSpace::segment_free`].
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use rustc_hash::{FxHashMap, FxHashSet};
+
+use super::cspace::CSpace;
+use super::roadmap::{Circle, Roadmap, SLACK, tangent};
+use crate::geometry::Vec2;
+use crate::stop::Stop;
+
+/// Settings of the exact planner.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExactConfig {
+    /// Tangents expanded before giving up.
+    pub max_expansions: usize,
+}
+
+impl Default for ExactConfig {
+    fn default() -> Self {
+        Self {
+            max_expansions: 200_000,
+        }
+    }
+}
+
+/// How an exact query ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExactOutcome {
+    /// The shortest path, as a polyline from the start to the goal.
+    Found(Vec<Vec2>),
+    /// Every tangent reachable from the start was expanded: no path exists in the model.
+    NoPath,
+    /// The expansion budget ran out.
+    Budget,
+    /// The stop fired.
+    Stopped,
+    /// The start or the goal lies within the shrink of an obstacle (it penetrates by less than
+    /// the model's tolerance), or the polyline failed the unshrunk check: another planner must
+    /// answer.
+    Unsupported,
+}
+
+/// A circle index standing for the start and the goal in keys.
+const START: u32 = u32::MAX - 1;
+const GOAL: u32 = u32::MAX;
+
+fn side_bit(s: f64) -> u64 {
+    u64::from(s < 0.0)
+}
+
+/// The key of the tangent from circle `a` (side `sa`) to circle `b` (side `sb`).
+fn key(a: u32, sa: f64, b: u32, sb: f64) -> u64 {
+    (u64::from(a) << 33) | (side_bit(sa) << 32) | (u64::from(b) << 1) | side_bit(sb)
+}
+
+/// A state reached: it arrives at `arrive` on `circle` with outward normal `normal`.
+#[derive(Debug, Clone, Copy)]
+struct Reached {
+    circle: u32,
+    side: f64,
+    arrive: Vec2,
+    normal: Vec2,
+    g: f64,
+    /// Index of the state it was reached from, with the arc turned on that state's circle and
+    /// where it left it.
+    parent: u32,
+    sweep: f64,
+}
+
+/// A queued tangent.
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    f: f64,
+    g: f64,
+    key: u64,
+    parent: u32,
+    circle: u32,
+    side: f64,
+    leave: Vec2,
+    sweep: f64,
+    arrive: Vec2,
+    normal: Vec2,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other.f.total_cmp(&self.f).then(self.g.total_cmp(&other.g))
+    }
+}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// The shortest path for the mover of `cs` from `start` to `goal` (see the module doc).
+pub fn exact_path(
+    cs: &CSpace,
+    start: Vec2,
+    goal: Vec2,
+    cfg: &ExactConfig,
+    stop: &Stop,
+) -> ExactOutcome {
+    let map = Roadmap::new(cs);
+    exact_path_in(&map, cs, start, goal, cfg, stop)
+}
+
+/// [`exact_path`] on a roadmap built beforehand from `cs`.
+pub fn exact_path_in(
+    map: &Roadmap,
+    cs: &CSpace,
+    start: Vec2,
+    goal: Vec2,
+    cfg: &ExactConfig,
+    stop: &Stop,
+) -> ExactOutcome {
+    if !map.point_free(start) || !map.point_free(goal) {
+        return ExactOutcome::Unsupported;
+    }
+    if map.segment_free(start, goal, SLACK) {
+        return checked(cs, vec![start, goal]);
+    }
+    let q = Query { map, start, goal };
+    let mut reached: Vec<Reached> = Vec::new();
+    let mut closed: FxHashSet<u64> = FxHashSet::default();
+    let mut segment_ok: FxHashMap<u64, bool> = FxHashMap::default();
+    let mut open = BinaryHeap::new();
+    let mut poll = stop.poll();
+    reached.push(Reached {
+        circle: START,
+        side: 1.0,
+        arrive: start,
+        normal: Vec2::X,
+        g: 0.0,
+        parent: u32::MAX,
+        sweep: 0.0,
+    });
+    q.expand(&reached[0], 0, &mut open, &closed);
+    let mut expansions = 0usize;
+    while let Some(e) = open.pop() {
+        if closed.contains(&e.key) {
+            continue;
+        }
+        let ok = *segment_ok.entry(e.key).or_insert_with(|| {
+            (e.circle == GOAL || map.point_free(e.arrive))
+                && map.segment_free(e.leave, e.arrive, SLACK)
+        });
+        if !ok {
+            continue;
+        }
+        let p = reached[e.parent as usize];
+        if e.sweep > 0.0 {
+            let pts = q.circle(p.circle).arc_points(p.side, p.normal, e.sweep);
+            if !map.chords_free(p.arrive, &pts) {
+                continue;
+            }
+        }
+        closed.insert(e.key);
+        reached.push(Reached {
+            circle: e.circle,
+            side: e.side,
+            arrive: e.arrive,
+            normal: e.normal,
+            g: e.g,
+            parent: e.parent,
+            sweep: e.sweep,
+        });
+        let here = (reached.len() - 1) as u32;
+        if e.circle == GOAL {
+            return checked(cs, polyline(&reached, here, &|i| q.circle(i)));
+        }
+        expansions += 1;
+        if poll.stopped() {
+            return ExactOutcome::Stopped;
+        }
+        if expansions > cfg.max_expansions {
+            return ExactOutcome::Budget;
+        }
+        q.expand(&reached[here as usize], here, &mut open, &closed);
+    }
+    ExactOutcome::NoPath
+}
+
+/// One query's circles: the roadmap's, and the start and goal as points.
+struct Query<'a> {
+    map: &'a Roadmap,
+    start: Vec2,
+    goal: Vec2,
+}
+
+impl Query<'_> {
+    fn circle(&self, i: u32) -> Circle {
+        match i {
+            START => Circle::point(self.start),
+            GOAL => Circle::point(self.goal),
+            i => self.map.circles()[i as usize],
+        }
+    }
+
+    /// Queues every tangent that leaves state `r` (index `from`) in its circle's cone, turning
+    /// the way its side says, and arrives in the cone of its target.
+    fn expand(
+        &self,
+        r: &Reached,
+        from: u32,
+        open: &mut BinaryHeap<Entry>,
+        closed: &FxHashSet<u64>,
+    ) {
+        let a = self.circle(r.circle);
+        let n = self.map.circles().len() as u32;
+        let targets = (0..n).filter(|&k| k != r.circle);
+        for k in targets.chain(std::iter::once(GOAL)) {
+            let b = self.circle(k);
+            for sb in [1.0, -1.0] {
+                if k == GOAL && sb < 0.0 {
+                    continue;
+                }
+                let Some((leave, arrive, rt)) = tangent(&a, r.side, &b, sb) else {
+                    continue;
+                };
+                let out = rt * r.side;
+                let sweep = if r.circle == START {
+                    0.0
+                } else if !a.supports(out) {
+                    continue;
+                } else {
+                    match a.sweep(r.side, r.normal, out) {
+                        Some(s) => s,
+                        None => continue,
+                    }
+                };
+                let normal = rt * sb;
+                if !b.supports(normal) {
+                    continue;
+                }
+                let kk = key(r.circle, r.side, k, sb);
+                if closed.contains(&kk) {
+                    continue;
+                }
+                let g = r.g + a.radius * sweep + (arrive - leave).length();
+                open.push(Entry {
+                    f: g + (self.goal - arrive).length(),
+                    g,
+                    key: kk,
+                    parent: from,
+                    circle: k,
+                    side: sb,
+                    leave,
+                    sweep,
+                    arrive,
+                    normal,
+                });
+            }
+        }
+    }
+}
+
+/// The polyline of the chain of states ending at `last`: each state's arc chords, then the
+/// tangent to the next.
+fn polyline(reached: &[Reached], last: u32, circle: &impl Fn(u32) -> Circle) -> Vec<Vec2> {
+    let mut chain = Vec::new();
+    let mut i = last;
+    while i != u32::MAX {
+        chain.push(i);
+        i = reached[i as usize].parent;
+    }
+    chain.reverse();
+    let mut path = vec![reached[chain[0] as usize].arrive];
+    for w in chain.windows(2) {
+        let (p, q) = (reached[w[0] as usize], reached[w[1] as usize]);
+        path.extend(circle(p.circle).arc_points(p.side, p.normal, q.sweep));
+        path.push(q.arrive);
+    }
+    path.dedup_by(|a, b| (*a - *b).length() < 1e-12);
+    path
+}
+
+/// The polyline if every piece passes the unshrunk check.
+fn checked(cs: &CSpace, path: Vec<Vec2>) -> ExactOutcome {
+    if path.windows(2).all(|w| cs.segment_free(w[0], w[1])) {
+        ExactOutcome::Found(path)
+    } else {
+        ExactOutcome::Unsupported
+    }
+}

@@ -1,0 +1,324 @@
+//! The free space of one mover as the exact planner sees it: rounded convex polygons, their
+//! corner circles, and the tangent lines between circles.
+//!
+//! Every C-obstacle of a [`CSpace`] is the set of points within `radius` of a convex polygon
+//! `core`. The planner shrinks each by [`SHRINK`] (a smaller radius, or for a sharp obstacle an
+//! inner parallel polygon of radius 0), so that a passage exactly as wide as the mover, a line of
+//! zero clearance in the model, becomes a channel `2 SHRINK` wide that straight lines can follow.
+//! A shortest path among convex obstacles bends only on their boundaries, so it is made of
+//! segments tangent to the corner circles (center a core vertex, radius the obstacle's radius)
+//! and arcs of those circles. A circle is kept only where some of it can be free: a corner lying
+//! deep enough inside another obstacle that its whole circle is covered is dropped.
+//!
+//! Sides: a path goes around a circle with side `+1` when the circle is on its left (it turns
+//! counter-clockwise), `-1` when on its right. On a circle, the outward normal `n` at the path's
+//! point is `side * right(d)` for the direction of travel `d`. A tangent is usable at a corner
+//! only when `n` lies in the corner's normal cone (the line supports the polygon there).
+
+use std::f64::consts::TAU;
+
+use super::cspace::{CSpace, PLAN_MARGIN};
+use super::polygon::Polygon;
+use crate::geometry::Vec2;
+
+/// How far every C-obstacle is shrunk before planning, meters. Together with [`SAGITTA`] it stays
+/// below [`PLAN_MARGIN`], so every path passes [`CSpace::segment_free`] with room for rounding.
+pub const SHRINK: f64 = 0.4 * PLAN_MARGIN;
+/// Largest distance between an arc and the chords that stand for it in a path, meters.
+pub const SAGITTA: f64 = 0.4 * PLAN_MARGIN;
+/// Slack of the planner's own clearance checks for rounding, meters.
+pub const SLACK: f64 = 1e-9;
+/// Angular slack of the normal-cone checks, radians.
+const CONE_EPS: f64 = 1e-7;
+
+/// The vector `d` turned clockwise by a right angle.
+pub fn right(d: Vec2) -> Vec2 {
+    Vec2::new(d.y, -d.x)
+}
+
+/// The counter-clockwise angle from `a` to `b`, in `[0, 2 pi)` radians.
+pub fn ccw_angle(a: Vec2, b: Vec2) -> f64 {
+    let t = a.perp_dot(b).atan2(a.dot(b));
+    if t < 0.0 { t + TAU } else { t }
+}
+
+/// `v` turned counter-clockwise by `angle` radians.
+pub fn rotate(v: Vec2, angle: f64) -> Vec2 {
+    let (s, c) = angle.sin_cos();
+    Vec2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+/// A C-obstacle as planned: the points within `radius` (meters, `>= 0`) of `core`.
+#[derive(Debug, Clone)]
+struct Rounded {
+    core: Polygon,
+    radius: f64,
+    /// Bounds of the rounded shape.
+    lo: Vec2,
+    hi: Vec2,
+}
+
+impl Rounded {
+    fn clearance(&self, p: Vec2) -> f64 {
+        if p.x < self.lo.x || p.y < self.lo.y || p.x > self.hi.x || p.y > self.hi.y {
+            return f64::INFINITY;
+        }
+        self.core.signed_distance(p) - self.radius
+    }
+
+    fn segment_clearance(&self, a: Vec2, b: Vec2) -> f64 {
+        let (lo, hi) = (a.min(b), a.max(b));
+        if hi.x < self.lo.x || hi.y < self.lo.y || lo.x > self.hi.x || lo.y > self.hi.y {
+            return f64::INFINITY;
+        }
+        self.core.segment_distance(a, b) - self.radius
+    }
+}
+
+/// A corner circle: center a core vertex, radius the obstacle's, with the corner's normal cone
+/// (`width` radians counter-clockwise from the unit normal `cone_start`).
+#[derive(Debug, Clone, Copy)]
+pub struct Circle {
+    pub center: Vec2,
+    pub radius: f64,
+    cone_start: Vec2,
+    width: f64,
+}
+
+impl Circle {
+    /// A point as a circle of radius 0 that every direction supports (the start and the goal).
+    pub fn point(p: Vec2) -> Self {
+        Self {
+            center: p,
+            radius: 0.0,
+            cone_start: Vec2::X,
+            width: TAU,
+        }
+    }
+
+    /// Whether the outward normal `n` is in the corner's cone.
+    pub fn supports(&self, n: Vec2) -> bool {
+        let a = ccw_angle(self.cone_start, n);
+        a <= self.width + CONE_EPS || a >= TAU - CONE_EPS
+    }
+
+    /// The angle (radians) a path turns on this circle with `side` from normal `from` to normal
+    /// `to`, when that arc stays within the cone.
+    pub fn sweep(&self, side: f64, from: Vec2, to: Vec2) -> Option<f64> {
+        let a = if side > 0.0 {
+            ccw_angle(from, to)
+        } else {
+            ccw_angle(to, from)
+        };
+        let a = if a >= TAU - CONE_EPS { 0.0 } else { a };
+        (a <= self.width + CONE_EPS).then_some(a)
+    }
+
+    /// The points after `from` of the chords that stand for the arc from normal `from` turning
+    /// `sweep` radians with `side`, each chord within [`SAGITTA`] of the arc; the last point is
+    /// the arc's end.
+    pub fn arc_points(&self, side: f64, from: Vec2, sweep: f64) -> Vec<Vec2> {
+        if self.radius <= 0.0 || sweep <= 0.0 {
+            return Vec::new();
+        }
+        let ratio = SAGITTA / self.radius;
+        let step = if ratio >= 1.0 {
+            std::f64::consts::FRAC_PI_2
+        } else {
+            2.0 * (1.0 - ratio).acos()
+        };
+        let pieces = (sweep / step).ceil().max(1.0) as usize;
+        (1..=pieces)
+            .map(|i| {
+                let t = side * sweep * i as f64 / pieces as f64;
+                self.center + rotate(from, t) * self.radius
+            })
+            .collect()
+    }
+}
+
+/// The common tangent leaving circle `a` with side `sa` towards circle `b` with side `sb`: the
+/// points where it leaves `a` and meets `b`, and the unit vector `right(d)` of its direction
+/// `d` (the outward normals there are `sa * right(d)` and `sb * right(d)`). `None` when no such
+/// tangent exists (one circle inside the other, or concentric circles).
+pub fn tangent(a: &Circle, sa: f64, b: &Circle, sb: f64) -> Option<(Vec2, Vec2, Vec2)> {
+    let v = b.center - a.center;
+    let l = v.length();
+    let k = sb * b.radius - sa * a.radius;
+    if l < 1e-12 || k.abs() > l {
+        return None;
+    }
+    // Direction d at angle phi with v . right(d) = -k: phi = beta - asin(k / l).
+    let phi = v.y.atan2(v.x) - (k / l).asin();
+    let d = Vec2::new(phi.cos(), phi.sin());
+    let r = right(d);
+    Some((
+        a.center + r * (sa * a.radius),
+        b.center + r * (sb * b.radius),
+        r,
+    ))
+}
+
+/// The shrunk C-obstacles of one mover and their corner circles.
+#[derive(Debug, Clone)]
+pub struct Roadmap {
+    obstacles: Vec<Rounded>,
+    circles: Vec<Circle>,
+    limits: [f64; 4],
+}
+
+impl Roadmap {
+    /// The roadmap of the C-space `cs`.
+    pub fn new(cs: &CSpace) -> Self {
+        let mut obstacles = Vec::with_capacity(cs.obstacles().len());
+        for o in cs.obstacles() {
+            let (core, radius) = if o.radius >= SHRINK {
+                (o.core.clone(), o.radius - SHRINK)
+            } else {
+                match o.core.shrunk(SHRINK - o.radius) {
+                    Some(c) => (c, 0.0),
+                    // Thinner than the tolerance: the model lets the mover through.
+                    None => continue,
+                }
+            };
+            let (lo, hi) = core.bounds();
+            obstacles.push(Rounded {
+                lo: lo - Vec2::splat(radius),
+                hi: hi + Vec2::splat(radius),
+                core,
+                radius,
+            });
+        }
+        let mut circles = Vec::new();
+        for (i, o) in obstacles.iter().enumerate() {
+            for (center, cone_start, width) in corner_cones(o.core.vertices()) {
+                // The whole circle lies in obstacle j when its center is at least this radius
+                // inside j's rounded shape (signed distance is 1-Lipschitz).
+                let covered = obstacles.iter().enumerate().any(|(j, q)| {
+                    j != i && q.clearance(center) <= -o.radius + SLACK && q.clearance(center) < 0.0
+                });
+                if !covered {
+                    circles.push(Circle {
+                        center,
+                        radius: o.radius,
+                        cone_start,
+                        width,
+                    });
+                }
+            }
+        }
+        Self {
+            obstacles,
+            circles,
+            limits: cs.limits(),
+        }
+    }
+
+    /// The corner circles kept.
+    pub fn circles(&self) -> &[Circle] {
+        &self.circles
+    }
+
+    fn within_limits(&self, p: Vec2) -> bool {
+        let [x0, x1, y0, y1] = self.limits;
+        p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1
+    }
+
+    /// Whether `p` is free of the shrunk obstacles and within the limits.
+    pub fn point_free(&self, p: Vec2) -> bool {
+        self.within_limits(p) && self.obstacles.iter().all(|o| o.clearance(p) >= -SLACK)
+    }
+
+    /// Whether the segment `a`-`b` stays within `slack` meters of the free space of the shrunk
+    /// obstacles (the limits are convex, so its ends being within them is enough).
+    pub fn segment_free(&self, a: Vec2, b: Vec2, slack: f64) -> bool {
+        self.within_limits(a)
+            && self.within_limits(b)
+            && self
+                .obstacles
+                .iter()
+                .all(|o| o.segment_clearance(a, b) >= -slack)
+    }
+
+    /// Whether the chords of an arc (see [`Circle::arc_points`]) from `start` are free.
+    pub fn chords_free(&self, start: Vec2, points: &[Vec2]) -> bool {
+        let mut prev = start;
+        points.iter().all(|&p| {
+            let ok = self.segment_free(prev, p, SAGITTA + SLACK);
+            prev = p;
+            ok
+        })
+    }
+}
+
+/// Each vertex of a counter-clockwise core with its outward normal cone: the unit normal where
+/// the cone starts and its width counter-clockwise, radians.
+fn corner_cones(v: &[Vec2]) -> Vec<(Vec2, Vec2, f64)> {
+    match v.len() {
+        0 => Vec::new(),
+        1 => vec![(v[0], Vec2::X, TAU)],
+        2 => (0..2)
+            .map(|i| {
+                let out = (v[i] - v[1 - i]).normalize_or_zero();
+                (v[i], right(out), std::f64::consts::PI)
+            })
+            .collect(),
+        n => (0..n)
+            .map(|i| {
+                let prev = v[i] - v[(i + n - 1) % n];
+                let next = v[(i + 1) % n] - v[i];
+                let start = right(prev).normalize_or_zero();
+                let end = right(next).normalize_or_zero();
+                (v[i], start, ccw_angle(start, end))
+            })
+            .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tangents_of_two_equal_circles() {
+        let a = Circle::point(Vec2::ZERO);
+        let a = Circle { radius: 1.0, ..a };
+        let b = Circle {
+            center: Vec2::new(4.0, 0.0),
+            ..a
+        };
+        // Outer tangent with both circles on the left: the line y = -1 going +x.
+        let (p, q, r) = tangent(&a, 1.0, &b, 1.0).unwrap();
+        assert!((p - Vec2::new(0.0, -1.0)).length() < 1e-12, "{p}");
+        assert!((q - Vec2::new(4.0, -1.0)).length() < 1e-12, "{q}");
+        assert!((r - Vec2::new(0.0, -1.0)).length() < 1e-12);
+        // Inner tangent: it crosses between them, length sqrt(16 - 4).
+        let (p, q, _) = tangent(&a, 1.0, &b, -1.0).unwrap();
+        assert!(((q - p).length() - 12f64.sqrt()).abs() < 1e-12);
+        assert!(((p - a.center).length() - 1.0).abs() < 1e-12);
+        assert!(((q - b.center).length() - 1.0).abs() < 1e-12);
+        // Overlapping circles have no inner tangent.
+        let c = Circle {
+            center: Vec2::new(1.5, 0.0),
+            ..a
+        };
+        assert!(tangent(&a, 1.0, &c, -1.0).is_none());
+    }
+
+    #[test]
+    fn chords_stay_within_the_sagitta() {
+        let c = Circle {
+            radius: 0.2,
+            ..Circle::point(Vec2::new(1.0, 2.0))
+        };
+        let pts = c.arc_points(1.0, Vec2::X, std::f64::consts::FRAC_PI_2);
+        let end = *pts.last().unwrap();
+        assert!((end - Vec2::new(1.0, 2.2)).length() < 1e-12);
+        let mut prev = Vec2::new(1.2, 2.0);
+        for p in pts {
+            let mid = (prev + p) / 2.0;
+            assert!(0.2 - (mid - c.center).length() <= SAGITTA + 1e-15);
+            prev = p;
+        }
+    }
+}
