@@ -22,105 +22,106 @@ fn own(name: &str) -> Puzzle {
     puzzle::load(&f).expect("the project's puzzles load").puzzle
 }
 
+/// Benchmarks one motion query as `group/name`.
+#[allow(clippy::too_many_arguments)]
+fn query(
+    c: &mut Criterion,
+    name: &str,
+    cfg: &MotionConfig,
+    w: &World,
+    objects: &[Vec2],
+    mover: Mover,
+    from: Vec2,
+    to: Vec2,
+) {
+    let group = match cfg.planner {
+        Planner::Exact => "exact",
+        Planner::Lattice => "lattice",
+        Planner::RrtConnect => "rrt-connect",
+    };
+    c.bench_function(&format!("{group}/{name}"), |b| {
+        b.iter(|| {
+            let mut rng = ChaCha8Rng::seed_from_u64(0);
+            black_box(
+                motion::plan(
+                    w,
+                    objects,
+                    mover,
+                    from,
+                    to,
+                    cfg,
+                    &subgoal::stop::Stop::never(),
+                    &mut rng,
+                )
+                .is_ok(),
+            )
+        })
+    });
+}
+
 fn motion_queries(c: &mut Criterion) {
-    let lattice = MotionConfig::default();
-    let rrt = MotionConfig {
-        planner: Planner::RrtConnect,
+    let with = |planner| MotionConfig {
+        planner,
         ..MotionConfig::default()
     };
-    // The agent through a gap exactly its width.
-    let p = own("keyhole");
-    let w = World::new(&p);
-    let x = State::start(&p);
-    c.bench_function("lattice/keyhole agent through the 0.4 m gap", |b| {
-        b.iter(|| {
-            let mut rng = ChaCha8Rng::seed_from_u64(0);
-            black_box(
-                motion::plan(
-                    &w,
-                    &x.objects,
-                    Mover::Free,
-                    x.agent,
-                    Vec2::new(1.0, -1.5),
-                    &lattice,
-                    &subgoal::stop::Stop::never(),
-                    &mut rng,
-                )
-                .is_ok(),
-            )
-        })
-    });
-    // Across the hard maze: eight half-meter doors.
-    let p = own("maze-hard");
-    let w = World::new(&p);
-    let x = State::start(&p);
-    c.bench_function("lattice/maze-hard agent across the rooms", |b| {
-        b.iter(|| {
-            let mut rng = ChaCha8Rng::seed_from_u64(0);
-            black_box(
-                motion::plan(
-                    &w,
-                    &x.objects,
-                    Mover::Free,
-                    x.agent,
-                    Vec2::new(-1.5, 1.5),
-                    &lattice,
-                    &subgoal::stop::Stop::never(),
-                    &mut rng,
-                )
-                .is_ok(),
-            )
-        })
-    });
-    // Carrying the cube out of the closed room through its door.
-    let p = own("closed-room");
-    let w = World::new(&p);
-    let x = State::start(&p);
-    let agent = x.objects[0] + Vec2::new(0.35, 0.0);
-    let carry = Mover::Carry(Grasp {
-        object: 0,
-        offset: x.objects[0] - agent,
-    });
-    c.bench_function("lattice/closed-room carry out of the door", |b| {
-        b.iter(|| {
-            let mut rng = ChaCha8Rng::seed_from_u64(0);
-            black_box(
-                motion::plan(
-                    &w,
-                    &x.objects,
-                    carry,
-                    agent,
-                    Vec2::new(1.5, 1.2),
-                    &lattice,
-                    &subgoal::stop::Stop::never(),
-                    &mut rng,
-                )
-                .is_ok(),
-            )
-        })
-    });
+    for planner in [Planner::Exact, Planner::Lattice] {
+        let cfg = with(planner);
+        // The agent through a gap exactly its width.
+        let p = own("keyhole");
+        let (w, x) = (World::new(&p), State::start(&p));
+        let to = Vec2::new(1.0, -1.5);
+        let name = "keyhole agent through the 0.4 m gap";
+        query(c, name, &cfg, &w, &x.objects, Mover::Free, x.agent, to);
+        // Across the hard maze: eight half-meter doors.
+        let p = own("maze-hard");
+        let (w, x) = (World::new(&p), State::start(&p));
+        let to = Vec2::new(-1.5, 1.5);
+        let name = "maze-hard agent across the rooms";
+        query(c, name, &cfg, &w, &x.objects, Mover::Free, x.agent, to);
+        // Carrying the cube out of the closed room through its door.
+        let p = own("closed-room");
+        let (w, x) = (World::new(&p), State::start(&p));
+        let agent = x.objects[0] + Vec2::new(0.35, 0.0);
+        let carry = Mover::Carry(Grasp {
+            object: 0,
+            offset: x.objects[0] - agent,
+        });
+        let name = "closed-room carry out of the door";
+        query(
+            c,
+            name,
+            &cfg,
+            &w,
+            &x.objects,
+            carry,
+            agent,
+            Vec2::new(1.5, 1.2),
+        );
+        // The benchmark's Maze, start to the goal corner, when the scenes are beside the project.
+        let maze =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/puzzles/p3-maze.g");
+        if let Ok(l) = puzzle::load(&maze) {
+            let (w, x) = (World::new(&l.puzzle), State::start(&l.puzzle));
+            let to = Vec2::from(l.puzzle.goal.center);
+            let name = "benchmark maze agent to the goal region";
+            query(c, name, &cfg, &w, &x.objects, Mover::Free, x.agent, to);
+        }
+    }
     // An open query for RRT-Connect.
     let p = own("free-cube");
-    let w = World::new(&p);
-    let x = State::start(&p);
-    c.bench_function("rrt-connect/free-cube agent across the arena", |b| {
-        b.iter(|| {
-            let mut rng = ChaCha8Rng::seed_from_u64(0);
-            black_box(
-                motion::plan(
-                    &w,
-                    &x.objects,
-                    Mover::Free,
-                    x.agent,
-                    Vec2::new(-1.5, -1.5),
-                    &rrt,
-                    &subgoal::stop::Stop::never(),
-                    &mut rng,
-                )
-                .is_ok(),
-            )
-        })
-    });
+    let (w, x) = (World::new(&p), State::start(&p));
+    let to = Vec2::new(-1.5, -1.5);
+    let name = "free-cube agent across the arena";
+    query(
+        c,
+        name,
+        &with(Planner::RrtConnect),
+        &w,
+        &x.objects,
+        Mover::Free,
+        x.agent,
+        to,
+    );
 }
 
 fn subproblems(c: &mut Criterion) {

@@ -293,7 +293,8 @@ pub fn object_fits(world: &World, state: &State, object: usize, z: Vec2) -> bool
 }
 
 /// Searches keyframes for moving `object` from configuration `state` to `place`, from up to
-/// `attempts` random initialisations; returns every feasible result found (possibly none), in
+/// `attempts` initialisations (alternately the middle of each face of a polygonal object, in a
+/// random order, and random angles around it); returns every feasible result found (possibly none), in
 /// the order found, and the counts. Stops early, with what it found so far, once `stop` fires.
 pub fn keyframes(
     world: &World,
@@ -312,15 +313,26 @@ pub fn keyframes(
     };
     let c = state.objects[object];
     let reach = world.agent_shape().radius() + world.object_shape(object).bounding_radius();
+    let faces = face_grasps(world, object, c);
+    let first_face = if faces.is_empty() {
+        0
+    } else {
+        rng.random_range(0..faces.len())
+    };
     let mut out = Vec::new();
     let mut stats = KeyframeStats::default();
-    for _ in 0..attempts {
+    for i in 0..attempts {
         if stop.stopped() {
             break;
         }
         stats.attempts += 1;
-        let theta = rng.random_range(0.0..std::f64::consts::TAU);
-        let p0 = c + Vec2::new(theta.cos(), theta.sin()) * reach;
+        // Every other initialisation, while faces last, starts at the middle of a face.
+        let p0 = if i % 2 == 0 && i / 2 < faces.len() {
+            faces[(first_face + i / 2) % faces.len()]
+        } else {
+            let theta = rng.random_range(0.0..std::f64::consts::TAU);
+            c + Vec2::new(theta.cos(), theta.sin()) * reach
+        };
         let z0 = match place {
             Place::At(z) => z,
             Place::InRegion(g) => {
@@ -343,6 +355,25 @@ pub fn keyframes(
         }
     }
     (out, stats)
+}
+
+/// Agent positions touching the middle of each face of the object's core at `c`: the grasps
+/// that carry the object square to the agent, so that the pair is no wider than the wider of the
+/// two across the direction of the face (what a passage the object's own width needs).
+fn face_grasps(world: &World, object: usize, c: Vec2) -> Vec<Vec2> {
+    let shape = world.object_shape(object);
+    let v = shape.core_vertices();
+    if v.len() < 3 {
+        return Vec::new();
+    }
+    let gap = shape.radius() + world.agent_shape().radius();
+    (0..v.len())
+        .map(|i| {
+            let (a, b) = (v[i], v[(i + 1) % v.len()]);
+            let e = (b - a).normalize_or_zero();
+            c + (a + b) / 2.0 + Vec2::new(e.y, -e.x) * gap
+        })
+        .collect()
 }
 
 /// One run of the keyframe program from a given initialisation: the agent's grasp position

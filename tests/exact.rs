@@ -357,3 +357,70 @@ fn exact_paths_in_the_benchmark_maze_are_no_longer_than_the_lattice() {
         }
     }
 }
+
+#[test]
+fn a_sharp_cube_carried_across_a_sharp_wall_is_not_free() {
+    // Sharp against sharp: a C-obstacle of radius 0, where the segment's unsigned distance is 0
+    // whether it grazes the obstacle or crosses it.
+    let mut p = arena(vec![wall("thin", Vec2::ZERO, [1.0, 0.1], 0.0)]);
+    p.objects[0].shape.radius = 0.0;
+    p.objects[0].shape.center = [-0.45, -0.5];
+    let w = World::new(&p);
+    let os = objects(&p);
+    let g = Grasp {
+        object: 0,
+        offset: Vec2::new(0.35, 0.0),
+    };
+    let cs = CSpace::new(&w, &os, Mover::Carry(g));
+    // The agent passes west of the wall's tip; the cube, held east of it, through the tip.
+    let (a, b) = (Vec2::new(-0.8, -0.5), Vec2::new(-0.8, 0.5));
+    assert!(cs.is_free(a) && cs.is_free(b));
+    assert!(!cs.is_free(Vec2::new(-0.8, 0.0)));
+    assert!(!cs.segment_free(a, b));
+    for planner in [Planner::Exact, Planner::Lattice] {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let cfg = MotionConfig {
+            planner,
+            ..MotionConfig::default()
+        };
+        let path = motion::plan(
+            &w,
+            &os,
+            Mover::Carry(g),
+            a,
+            b,
+            &cfg,
+            &Stop::never(),
+            &mut rng,
+        )
+        .expect("around the wall");
+        let mut moved = p.clone();
+        moved.objects[0].shape.center = (a + g.offset).to_array();
+        validate_path(&moved, &path, Some(g.offset));
+    }
+}
+
+#[test]
+fn own_puzzles_drawn_off_the_grid_are_solved_with_valid_plans() {
+    use std::time::{Duration, Instant};
+    use subgoal::plan::validate;
+    use subgoal::search::{ForwardSearch, Preset, Status};
+    for name in [
+        "corridor-17",
+        "corridor-30",
+        "l-corridor-offgrid",
+        "pocket-23",
+    ] {
+        let p = puzzle::load(&common::own(name)).expect("loads").puzzle;
+        for seed in 0..3 {
+            let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), seed);
+            let deadline = Instant::now() + Duration::from_secs(30);
+            match s.run(Some(deadline), |_| {}).clone() {
+                Status::Solved(plan) => {
+                    validate(&p, &plan).unwrap_or_else(|e| panic!("{name} seed {seed}: {e}"));
+                }
+                other => panic!("{name} seed {seed}: {other:?}"),
+            }
+        }
+    }
+}

@@ -487,7 +487,8 @@ fn a_deadline_or_a_cancel_ends_a_step_inside_its_first_query() {
     raise.join().expect("joins");
 
     // The CLI: the timeout ends the run, reported as such, with no verdict on the original
-    // problem (which the cut-short first solve never reached).
+    // problem (which the cut-short first solve never reached; with the lattice planner, as
+    // above).
     let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/split-hall.toml");
     let out = Command::new(env!("CARGO_BIN_EXE_subgoal"))
         .args([
@@ -495,6 +496,8 @@ fn a_deadline_or_a_cancel_ends_a_step_inside_its_first_query() {
             p.to_str().expect("utf-8"),
             "--timeout",
             "0.2",
+            "--planner",
+            "lattice",
             "-v",
         ])
         .output()

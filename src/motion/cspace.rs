@@ -170,7 +170,7 @@ impl CSpace {
             let q = a + (b - a) * ((k + 1) as f64 / pieces as f64);
             self.near((p + q) / 2.0).iter().all(|&i| {
                 let o = &self.obstacles[i as usize];
-                o.core.segment_distance(p, q) - o.radius >= -PLAN_MARGIN
+                o.core.segment_signed_distance(p, q) - o.radius >= -PLAN_MARGIN
             })
         })
     }

@@ -190,6 +190,46 @@ impl Polygon {
         if self.contains(p) { -d } else { d }
     }
 
+    /// Signed distance from the segment `a`-`b` to the polygon: the smallest signed distance of
+    /// its points, so negative (minus the deepest penetration) when it passes through the inside.
+    /// A polygon of fewer than three vertices has no inside: 0 when they meet.
+    pub fn segment_signed_distance(&self, a: Vec2, b: Vec2) -> f64 {
+        let d = self.segment_distance(a, b);
+        if d > 0.0 || self.vertices.len() < 3 {
+            return d;
+        }
+        // Inside, the depth of a point is the smallest of its distances to the edges' lines,
+        // each linear along the segment: the deepest point is at an end or where two of them
+        // cross.
+        let lines: Vec<(f64, f64)> = self
+            .edges()
+            .map(|(u, v)| {
+                let e = v - u;
+                let len = e.length().max(f64::MIN_POSITIVE);
+                let ha = e.perp_dot(a - u) / len;
+                (ha, e.perp_dot(b - u) / len - ha)
+            })
+            .collect();
+        let depth = |t: f64| {
+            lines
+                .iter()
+                .map(|(h0, dh)| h0 + dh * t)
+                .fold(f64::INFINITY, f64::min)
+        };
+        let mut best = depth(0.0).max(depth(1.0));
+        for (i, (h0, dh)) in lines.iter().enumerate() {
+            for (g0, dg) in &lines[i + 1..] {
+                if dh != dg {
+                    let t = (g0 - h0) / (dh - dg);
+                    if (0.0..=1.0).contains(&t) {
+                        best = best.max(depth(t));
+                    }
+                }
+            }
+        }
+        -best.max(0.0)
+    }
+
     /// Distance from the segment `a`-`b` to the polygon: 0 when they meet.
     pub fn segment_distance(&self, a: Vec2, b: Vec2) -> f64 {
         if self.contains(a) || self.contains(b) {
@@ -236,6 +276,19 @@ mod tests {
         assert_eq!(
             sq.segment_distance(Vec2::new(-1.0, 0.5), Vec2::new(2.0, 0.5)),
             0.0
+        );
+        // Through the middle, the deepest point is 0.5 inside; grazing an edge, 0.
+        let through = sq.segment_signed_distance(Vec2::new(-1.0, 0.5), Vec2::new(2.0, 0.5));
+        assert!((through + 0.5).abs() < 1e-12, "{through}");
+        let cut = sq.segment_signed_distance(Vec2::new(-1.0, 0.1), Vec2::new(0.5, 0.1));
+        assert!((cut + 0.1).abs() < 1e-12, "{cut}");
+        assert_eq!(
+            sq.segment_signed_distance(Vec2::new(-1.0, 1.0), Vec2::new(2.0, 1.0)),
+            0.0
+        );
+        assert!(
+            (sq.segment_signed_distance(Vec2::new(-1.0, 2.0), Vec2::new(2.0, 2.0)) - 1.0).abs()
+                < 1e-12
         );
         // Passing the corner (1, 1) diagonally at distance 0.1.
         let n = Vec2::new(1.0, 1.0).normalize() * 0.1;

@@ -71,7 +71,7 @@ impl Rounded {
         if hi.x < self.lo.x || hi.y < self.lo.y || lo.x > self.hi.x || lo.y > self.hi.y {
             return f64::INFINITY;
         }
-        self.core.segment_distance(a, b) - self.radius
+        self.core.segment_signed_distance(a, b) - self.radius
     }
 }
 

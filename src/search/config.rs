@@ -188,7 +188,8 @@ pub struct SearchConfig {
     /// by each offset of a 7 x 7 grid (0, ±2.5, ±5, ±10 cm). Some passages are only passed by
     /// inching the object a few centimeters per regrasp (the benchmark's Maze).
     pub nudges: bool,
-    /// Lattice expansions allowed to `reachable(x, o)`.
+    /// Expansions allowed to `reachable(x, o)` (tangents for the exact planner, lattice nodes
+    /// for the lattice).
     pub reach_budget: usize,
     /// Cell of the Btl grid graph, meters.
     pub btl_cell: f64,

@@ -13,7 +13,9 @@ use super::events::Proposal;
 use super::{Counts, NUDGE_STEPS};
 use crate::geometry::{Mover, Vec2};
 use crate::lgp::Solver;
-use crate::motion::{CSpace, LatticeConfig, lattice_path};
+use crate::motion::{
+    CSpace, ExactConfig, ExactOutcome, LatticeConfig, Planner, exact_path, lattice_path,
+};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::subgoals;
@@ -34,8 +36,9 @@ impl Context {
         }
     }
 
-    /// `reachable(x, o)`: a lattice path for the agent to the object (the object itself left
-    /// out of the obstacles) within the step budget; `false` also when `stop` fires.
+    /// `reachable(x, o)`: a path for the agent to the object (the object itself left out of the
+    /// obstacles) within the step budget, by the exact planner when it is the configured one,
+    /// else the lattice; `false` also when `stop` fires.
     pub fn reachable(&self, x: &State, o: usize, stop: &Stop) -> bool {
         let world = self.task.world();
         let cs = CSpace::ignoring(world, &x.objects, Mover::Free, Some(o));
@@ -54,12 +57,24 @@ impl Context {
             )
             .find(|p| cs.is_free(*p));
         let Some(target) = target else { return false };
+        if !cs.is_free(x.agent) {
+            return false;
+        }
+        if self.cfg.sub.motion.planner == Planner::Exact {
+            let cfg = ExactConfig {
+                max_expansions: self.cfg.reach_budget,
+            };
+            match exact_path(&cs, x.agent, target, &cfg, stop) {
+                ExactOutcome::Found(_) => return true,
+                ExactOutcome::Unsupported => {}
+                _ => return false,
+            }
+        }
         let cfg = LatticeConfig {
             max_expansions: self.cfg.reach_budget,
             ..self.cfg.sub.motion.lattice
         };
-        cs.is_free(x.agent)
-            && lattice_path(&cs, x.agent, target, &[Vec2::ZERO], &cfg, stop).is_some()
+        lattice_path(&cs, x.agent, target, &[Vec2::ZERO], &cfg, stop).is_some()
     }
 
     /// `propose_subgoals(x, o)`: the raw candidates of the configured method, and the kept ones
