@@ -26,6 +26,10 @@ const AIM: f64 = 1e-3;
 const STRICT: f64 = 1e-5;
 /// Gauss-Newton iterations per initialisation.
 const ITERATIONS: usize = 40;
+/// How far the program's agent iterates stray from the object, in reaches (agent radius plus
+/// the object's bounding radius): they start at one reach and are pulled back to touch, so two
+/// are plenty; obstacles farther away are not evaluated.
+const WANDER: f64 = 2.0;
 
 /// Where the object goes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -71,9 +75,56 @@ struct Problem<'a> {
     state: &'a State,
     object: usize,
     place: Place,
+    /// The obstacles (shape, position) that can give an active row at the pick, and at the
+    /// place: those within reach of where the program's iterates can be (see [`Problem::new`]).
+    pick_near: Vec<(&'a Convex, Vec2)>,
+    place_near: Vec<(&'a Convex, Vec2)>,
 }
 
-impl Problem<'_> {
+impl<'a> Problem<'a> {
+    /// The program for moving `object` of `state` to `place`. Its iterates keep the agent within
+    /// [`WANDER`] reaches of the object (else the exact check refuses them anyway), so obstacles
+    /// beyond that, and beyond the place's extent, never give a row and are left out.
+    fn new(world: &'a World, state: &'a State, object: usize, place: Place) -> Self {
+        let c = state.objects[object];
+        let agent = world.agent_shape();
+        let shape = world.object_shape(object);
+        let reach = agent.radius() + shape.bounding_radius();
+        let d = WANDER * reach;
+        let (center, extent) = match place {
+            Place::At(z) => (z, 0.0),
+            Place::InRegion(g) => (Vec2::from(g.center), Vec2::from(g.size).length() / 2.0),
+            Place::Anywhere([x0, x1, y0, y1]) => (
+                Vec2::new((x0 + x1) / 2.0, (y0 + y1) / 2.0),
+                Vec2::new(x1 - x0, y1 - y0).length() / 2.0,
+            ),
+        };
+        let parts = agent.bounding_radius().max(shape.bounding_radius()) + AIM;
+        let mover = Mover::Carry(Grasp {
+            object,
+            offset: Vec2::ZERO,
+        });
+        let mut pick_near = Vec::new();
+        let mut place_near = Vec::new();
+        for (_, o, at) in world.obstacles(&state.objects, mover) {
+            let r = o.bounding_radius() + parts;
+            if (at - c).length() < r + d {
+                pick_near.push((o, at));
+            }
+            if (at - center).length() < r + 2.0 * d + extent {
+                place_near.push((o, at));
+            }
+        }
+        Self {
+            world,
+            state,
+            object,
+            place,
+            pick_near,
+            place_near,
+        }
+    }
+
     fn object_shape(&self) -> &Convex {
         self.world.object_shape(self.object)
     }
@@ -90,10 +141,6 @@ impl Problem<'_> {
             dp: t.normal,
             dz: Vec2::ZERO,
         });
-        let mover = Mover::Carry(Grasp {
-            object: self.object,
-            offset: Vec2::ZERO,
-        });
         let agent = w.agent_shape();
         // Agent clearance at the pick, with the object where it lies (it is excluded here: the
         // touch row handles it).
@@ -101,7 +148,7 @@ impl Problem<'_> {
         let near = |a: &Convex, pa: Vec2, b: &Convex, pb: Vec2| {
             (pa - pb).length() < a.bounding_radius() + b.bounding_radius() + AIM
         };
-        for (_, shape, at) in w.obstacles(&self.state.objects, mover) {
+        for &(shape, at) in &self.pick_near {
             if !near(agent, p, shape, at) {
                 continue;
             }
@@ -117,7 +164,7 @@ impl Problem<'_> {
         // At the place the agent is at p + (z - c).
         let q = p + (z - c);
         let z_free = !matches!(self.place, Place::At(_));
-        for (_, shape, at) in w.obstacles(&self.state.objects, mover) {
+        for &(shape, at) in &self.place_near {
             let sd = if near(agent, q, shape, at) {
                 agent.distance(q, shape, at)
             } else {
@@ -305,12 +352,7 @@ pub fn keyframes(
     stop: &Stop,
     rng: &mut impl Rng,
 ) -> (Vec<Keyframes>, KeyframeStats) {
-    let prob = Problem {
-        world,
-        state,
-        object,
-        place,
-    };
+    let prob = Problem::new(world, state, object, place);
     let c = state.objects[object];
     let reach = world.agent_shape().radius() + world.object_shape(object).bounding_radius();
     let faces = face_grasps(world, object, c);
@@ -387,12 +429,7 @@ pub fn keyframes_from(
     p0: Vec2,
     z0: Vec2,
 ) -> Option<Keyframes> {
-    let prob = Problem {
-        world,
-        state,
-        object,
-        place,
-    };
+    let prob = Problem::new(world, state, object, place);
     let z0 = match place {
         Place::At(z) => z,
         _ => z0,

@@ -410,6 +410,7 @@ fn own_puzzles_drawn_off_the_grid_are_solved_with_valid_plans() {
         "corridor-30",
         "l-corridor-offgrid",
         "pocket-23",
+        "boxed-in",
     ] {
         let p = puzzle::load(&common::own(name)).expect("loads").puzzle;
         for seed in 0..3 {

@@ -203,3 +203,36 @@ fn line_of_sight_is_blocked_by_walls_and_objects_but_not_ignored_ones() {
     assert!(close(c.sd.distance, 0.85f64.sqrt() - 0.2), "{c:?}");
     assert_eq!(c.obstacle, Obstacle::Wall(0));
 }
+
+#[test]
+fn point_distance_to_rotated_rounded_boxes_agrees_with_parry() {
+    use parry2d_f64::math::Pose;
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(21);
+    for _ in 0..2000 {
+        let size: [f64; 2] = [rng.random_range(0.05..1.5), rng.random_range(0.05..1.5)];
+        let radius = rng.random_range(0.0..size[0].min(size[1]) / 2.0);
+        let angle = rng.random_range(-4.0..4.0);
+        let shape = Convex::rounded_box(&RoundedBox {
+            center: [0.0, 0.0],
+            size,
+            radius,
+            angle,
+        });
+        let at = Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+        let p = at + Vec2::new(rng.random_range(-1.2..1.2), rng.random_range(-1.2..1.2));
+        let ours = shape.point_distance(at, p);
+        let parry = shape.to_parry();
+        let proj = parry.project_point(&Pose::new(at, angle), p, false);
+        let len = (p - proj.point).length();
+        let theirs = if proj.is_inside { -len } else { len };
+        assert!(
+            (ours.distance - theirs).abs() < 1e-7,
+            "{size:?} r {radius} angle {angle}: ours {} parry {theirs}",
+            ours.distance
+        );
+        // Moving along the normal changes the distance at unit rate.
+        let step = shape.point_distance(at, p + ours.normal * 1e-6);
+        assert!((step.distance - ours.distance - 1e-6).abs() < 1e-8 || ours.distance.abs() < 1e-6);
+    }
+}

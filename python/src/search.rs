@@ -38,7 +38,7 @@ fn config(
         .map_err(|e: subgoal::search::UnknownName| PyValueError::new_err(e.to_string()))?;
     let planner = <Planner as clap::ValueEnum>::from_str(planner, false).map_err(|_| {
         PyValueError::new_err(format!(
-            "unknown planner '{planner}': expected one of lattice, rrt"
+            "unknown planner '{planner}': expected one of exact, lattice, rrt"
         ))
     })?;
     Ok(SearchConfig::with_switches(
@@ -143,7 +143,7 @@ impl SolveResult {
 /// `subgoal solve --improve --improve-rounds` do. The search stops unsolved, status
 /// `"capped"`, once it holds `max_configurations` configurations (`--max-configurations`).
 #[pyfunction]
-#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "lattice", demos = None, rerun = None, optimize = true, improve = 0.0, improve_rounds = None, max_configurations = subgoal::limits::DEFAULT_MAX_CONFIGURATIONS))]
+#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "exact", demos = None, rerun = None, optimize = true, improve = 0.0, improve_rounds = None, max_configurations = subgoal::limits::DEFAULT_MAX_CONFIGURATIONS))]
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     py: Python<'_>,
@@ -356,7 +356,7 @@ pub struct ForwardSearch {
 #[pymethods]
 impl ForwardSearch {
     #[new]
-    #[pyo3(signature = (puzzle, method = "rnd", seed = 0, filter = true, prio = true, reject = true, planner = "lattice", demos = None))]
+    #[pyo3(signature = (puzzle, method = "rnd", seed = 0, filter = true, prio = true, reject = true, planner = "exact", demos = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         puzzle: &Puzzle,

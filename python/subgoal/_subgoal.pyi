@@ -92,7 +92,7 @@ class ForwardSearch:
         filter: bool = True,
         prio: bool = True,
         reject: bool = True,
-        planner: Literal["lattice", "rrt"] = "lattice",
+        planner: Literal["exact", "lattice", "rrt"] = "exact",
         demos: Optional[_Path] = None,
     ) -> None: ...
     def step(self) -> list[dict[str, Any]]: ...
@@ -112,7 +112,7 @@ def solve(
     filter: bool = True,
     prio: bool = True,
     reject: bool = True,
-    planner: Literal["lattice", "rrt"] = "lattice",
+    planner: Literal["exact", "lattice", "rrt"] = "exact",
     demos: Optional[_Path] = None,
     rerun: Optional[_Path] = None,
     optimize: bool = True,

@@ -39,6 +39,8 @@ pub struct Convex {
     core: Core,
     /// Rotation of the local frame relative to the world, radians.
     angle: f64,
+    /// `(cos angle, sin angle)`.
+    rot: Vec2,
     /// Inflation radius, meters.
     radius: f64,
 }
@@ -59,6 +61,7 @@ impl Convex {
         Self {
             core: Core::Point,
             angle: 0.0,
+            rot: Vec2::X,
             radius,
         }
     }
@@ -76,6 +79,7 @@ impl Convex {
         Self {
             core,
             angle: b.angle,
+            rot: Vec2::new(b.angle.cos(), b.angle.sin()),
             radius: b.radius,
         }
     }
@@ -86,6 +90,7 @@ impl Convex {
         Self {
             core: Core::Segment(Segment::new(a, b)),
             angle: 0.0,
+            rot: Vec2::X,
             radius: 0.0,
         }
     }
@@ -140,6 +145,9 @@ impl Convex {
     /// Signed distance from point `p` to this shape placed at `at`, with the outward normal at
     /// the nearest boundary point.
     pub fn point_distance(&self, at: Vec2, p: Vec2) -> SignedDistance {
+        if let Core::Cuboid(c) = &self.core {
+            return self.box_point_distance(c.half_extents, at, p);
+        }
         let (core, normal) = match self.core_shape() {
             None => signed_from_delta(p - at, 0.0),
             Some(shape) => {
@@ -163,6 +171,33 @@ impl Convex {
         SignedDistance {
             distance: core - self.radius,
             normal,
+        }
+    }
+
+    /// [`Convex::point_distance`] for a box core of half extents `h`, in closed form: in the
+    /// box's frame, outside the distance to the nearest boundary point, inside minus the
+    /// distance to the nearest side (the normal along that side's axis, x on a tie).
+    fn box_point_distance(&self, h: Vec2, at: Vec2, p: Vec2) -> SignedDistance {
+        let (sin, cos) = (self.rot.y, self.rot.x);
+        let d = p - at;
+        let local = Vec2::new(cos * d.x + sin * d.y, -sin * d.x + cos * d.y);
+        let sign = Vec2::new(
+            if local.x < 0.0 { -1.0 } else { 1.0 },
+            if local.y < 0.0 { -1.0 } else { 1.0 },
+        );
+        let q = Vec2::new(local.x.abs() - h.x, local.y.abs() - h.y);
+        let (core, n) = if q.x > 0.0 || q.y > 0.0 {
+            let out = Vec2::new(q.x.max(0.0) * sign.x, q.y.max(0.0) * sign.y);
+            let len = out.length();
+            (len, out / len)
+        } else if q.x >= q.y {
+            (q.x, Vec2::new(sign.x, 0.0))
+        } else {
+            (q.y, Vec2::new(0.0, sign.y))
+        };
+        SignedDistance {
+            distance: core - self.radius,
+            normal: Vec2::new(cos * n.x - sin * n.y, sin * n.x + cos * n.y),
         }
     }
 
@@ -214,6 +249,7 @@ impl Convex {
         Convex {
             core: self.core.clone(),
             angle: self.angle,
+            rot: self.rot,
             radius: 0.0,
         }
     }

@@ -83,23 +83,41 @@ pub struct Circle {
     pub radius: f64,
     cone_start: Vec2,
     width: f64,
+    /// The cone's end and bisector, unit vectors.
+    cone_end: Vec2,
+    cone_mid: Vec2,
 }
 
 impl Circle {
     /// A point as a circle of radius 0 that every direction supports (the start and the goal).
     pub fn point(p: Vec2) -> Self {
+        Self::new(p, 0.0, Vec2::X, TAU)
+    }
+
+    /// The circle at `center` of `radius` meters whose cone spans `width` radians
+    /// counter-clockwise from the unit normal `cone_start`.
+    pub fn new(center: Vec2, radius: f64, cone_start: Vec2, width: f64) -> Self {
         Self {
-            center: p,
-            radius: 0.0,
-            cone_start: Vec2::X,
-            width: TAU,
+            center,
+            radius,
+            cone_start,
+            width,
+            cone_end: rotate(cone_start, width),
+            cone_mid: rotate(cone_start, width / 2.0),
         }
     }
 
-    /// Whether the outward normal `n` is in the corner's cone.
+    /// Whether the outward normal `n` (a unit vector) is in the corner's cone.
     pub fn supports(&self, n: Vec2) -> bool {
-        let a = ccw_angle(self.cone_start, n);
-        a <= self.width + CONE_EPS || a >= TAU - CONE_EPS
+        if self.width >= TAU - CONE_EPS {
+            return true;
+        }
+        // Within the cone: not clockwise of its start, and not counter-clockwise of its end
+        // (cones are at most a half-turn wide; a half-turn is decided by the bisector).
+        if self.width >= std::f64::consts::PI - CONE_EPS {
+            return self.cone_mid.dot(n) >= -CONE_EPS;
+        }
+        self.cone_start.perp_dot(n) >= -CONE_EPS && n.perp_dot(self.cone_end) >= -CONE_EPS
     }
 
     /// The angle (radians) a path turns on this circle with `side` from normal `from` to normal
@@ -148,9 +166,12 @@ pub fn tangent(a: &Circle, sa: f64, b: &Circle, sb: f64) -> Option<(Vec2, Vec2, 
     if l < 1e-12 || k.abs() > l {
         return None;
     }
-    // Direction d at angle phi with v . right(d) = -k: phi = beta - asin(k / l).
-    let phi = v.y.atan2(v.x) - (k / l).asin();
-    let d = Vec2::new(phi.cos(), phi.sin());
+    // The direction d with v . right(d) = -k and v . d >= 0: in the frame of v's unit vector u
+    // and its left normal, d = (sqrt(1 - (k/l)^2), -k/l).
+    let u = v / l;
+    let beta = -k / l;
+    let alpha = (1.0 - beta * beta).max(0.0).sqrt();
+    let d = u * alpha + Vec2::new(-u.y, u.x) * beta;
     let r = right(d);
     Some((
         a.center + r * (sa * a.radius),
@@ -198,12 +219,7 @@ impl Roadmap {
                     j != i && q.clearance(center) <= -o.radius + SLACK && q.clearance(center) < 0.0
                 });
                 if !covered {
-                    circles.push(Circle {
-                        center,
-                        radius: o.radius,
-                        cone_start,
-                        width,
-                    });
+                    circles.push(Circle::new(center, o.radius, cone_start, width));
                 }
             }
         }
@@ -281,12 +297,8 @@ mod tests {
 
     #[test]
     fn tangents_of_two_equal_circles() {
-        let a = Circle::point(Vec2::ZERO);
-        let a = Circle { radius: 1.0, ..a };
-        let b = Circle {
-            center: Vec2::new(4.0, 0.0),
-            ..a
-        };
+        let a = Circle::new(Vec2::ZERO, 1.0, Vec2::X, TAU);
+        let b = Circle::new(Vec2::new(4.0, 0.0), 1.0, Vec2::X, TAU);
         // Outer tangent with both circles on the left: the line y = -1 going +x.
         let (p, q, r) = tangent(&a, 1.0, &b, 1.0).unwrap();
         assert!((p - Vec2::new(0.0, -1.0)).length() < 1e-12, "{p}");
@@ -298,19 +310,13 @@ mod tests {
         assert!(((p - a.center).length() - 1.0).abs() < 1e-12);
         assert!(((q - b.center).length() - 1.0).abs() < 1e-12);
         // Overlapping circles have no inner tangent.
-        let c = Circle {
-            center: Vec2::new(1.5, 0.0),
-            ..a
-        };
+        let c = Circle::new(Vec2::new(1.5, 0.0), 1.0, Vec2::X, TAU);
         assert!(tangent(&a, 1.0, &c, -1.0).is_none());
     }
 
     #[test]
     fn chords_stay_within_the_sagitta() {
-        let c = Circle {
-            radius: 0.2,
-            ..Circle::point(Vec2::new(1.0, 2.0))
-        };
+        let c = Circle::new(Vec2::new(1.0, 2.0), 0.2, Vec2::X, TAU);
         let pts = c.arc_points(1.0, Vec2::X, std::f64::consts::FRAC_PI_2);
         let end = *pts.last().unwrap();
         assert!((end - Vec2::new(1.0, 2.2)).length() < 1e-12);
