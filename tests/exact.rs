@@ -315,12 +315,9 @@ fn exact_paths_are_no_longer_than_an_independent_grid_search() {
 
 #[test]
 fn exact_paths_in_the_benchmark_maze_are_no_longer_than_the_lattice() {
-    let Some(dir) = common::benchmarks() else {
+    let Some(p) = common::benchmark("puzzles/p3-maze.g") else {
         return;
     };
-    let p = puzzle::load(&dir.join("puzzles/p3-maze.g"))
-        .expect("loads")
-        .puzzle;
     let w = World::new(&p);
     let os = objects(&p);
     let start = Vec2::from(p.agent.start);

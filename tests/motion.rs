@@ -137,12 +137,9 @@ fn unreachable_goal_is_reported_not_hung() {
 
 #[test]
 fn benchmark_maze_agent_paths_validate_with_every_planner() {
-    let Some(dir) = common::benchmarks() else {
+    let Some(p) = common::benchmark("puzzles/p3-maze.g") else {
         return;
     };
-    let p = puzzle::load(&dir.join("puzzles/p3-maze.g"))
-        .expect("loads")
-        .puzzle;
     let w = World::new(&p);
     let os = objects(&p);
     let start = Vec2::from(p.agent.start);
