@@ -43,13 +43,15 @@ fn pose(center: [f64; 2], z: f64, angle: f64) -> String {
     }
 }
 
-/// A single-quoted string with `\\`, `\'` and `\n` escaped, as the reader expects.
+/// A quoted string with `\\` and `\n` escaped, as the reader expects. RAI reads no escapes
+/// inside quotes, so a string with an apostrophe (and no double quote) is double-quoted as it
+/// is; otherwise it is single-quoted with `\'` escaped.
 fn quoted(s: &str) -> String {
-    let escaped = s
-        .replace('\\', "\\\\")
-        .replace('\'', "\\'")
-        .replace('\n', "\\n");
-    format!("'{escaped}'")
+    let escaped = s.replace('\\', "\\\\").replace('\n', "\\n");
+    if s.contains('\'') && !s.contains('"') {
+        return format!("\"{escaped}\"");
+    }
+    format!("'{}'", escaped.replace('\'', "\\'"))
 }
 
 fn is_plain_name(s: &str) -> bool {
