@@ -125,27 +125,46 @@ pub fn plan_in(
     if !cs.is_free(goal) {
         return Err(MotionFailure::GoalInCollision);
     }
-    let lattice = || {
-        let mut origins = vec![Vec2::ZERO];
-        if let Mover::Carry(g) = mover {
-            // Put the carried object's center on lattice points too.
-            origins.push(-g.offset);
-        }
-        lattice_path(cs, start, goal, &origins, &cfg.lattice, stop)
-    };
     let path = match cfg.planner {
-        Planner::Exact => match exact_path(cs, start, goal, &cfg.exact, stop) {
-            ExactOutcome::Found(p) => Some(p),
+        Planner::Exact | Planner::Lattice => {
+            return deterministic_path(cs, mover, start, goal, cfg, stop);
+        }
+        Planner::RrtConnect => rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, stop, rng),
+    };
+    match path {
+        Some(p) => Ok(p),
+        None if stop.stopped() => Err(MotionFailure::Stopped),
+        None => Err(MotionFailure::NoPath),
+    }
+}
+
+/// [`plan_in`] for the planners that need no randomness: the exact planner (falling back to the
+/// lattice where it cannot answer), or the lattice for any other choice. `start` and `goal`
+/// must be free.
+pub fn deterministic_path(
+    cs: &CSpace,
+    mover: Mover,
+    start: Vec2,
+    goal: Vec2,
+    cfg: &MotionConfig,
+    stop: &Stop,
+) -> Result<Vec<Vec2>, MotionFailure> {
+    if cfg.planner == Planner::Exact {
+        match exact_path(cs, start, goal, &cfg.exact, stop) {
+            ExactOutcome::Found(p) => return Ok(p),
             ExactOutcome::NoPath | ExactOutcome::Budget => return Err(MotionFailure::NoPath),
             ExactOutcome::Stopped => return Err(MotionFailure::Stopped),
             // The start or goal penetrates an obstacle by less than the tolerance: the lattice
             // planner works on the unshrunk model.
-            ExactOutcome::Unsupported => lattice(),
-        },
-        Planner::Lattice => lattice(),
-        Planner::RrtConnect => rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, stop, rng),
-    };
-    match path {
+            ExactOutcome::Unsupported => {}
+        }
+    }
+    let mut origins = vec![Vec2::ZERO];
+    if let Mover::Carry(g) = mover {
+        // Put the carried object's center on lattice points too.
+        origins.push(-g.offset);
+    }
+    match lattice_path(cs, start, goal, &origins, &cfg.lattice, stop) {
         Some(p) => Ok(p),
         None if stop.stopped() => Err(MotionFailure::Stopped),
         None => Err(MotionFailure::NoPath),

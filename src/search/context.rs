@@ -13,9 +13,7 @@ use super::events::Proposal;
 use super::{Counts, NUDGE_STEPS};
 use crate::geometry::{Mover, Vec2};
 use crate::lgp::Solver;
-use crate::motion::{
-    CSpace, ExactConfig, ExactOutcome, LatticeConfig, Planner, exact_path, lattice_path,
-};
+use crate::motion::{CSpace, deterministic_path};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::subgoals;
@@ -60,21 +58,10 @@ impl Context {
         if !cs.is_free(x.agent) {
             return false;
         }
-        if self.cfg.sub.motion.planner == Planner::Exact {
-            let cfg = ExactConfig {
-                max_expansions: self.cfg.reach_budget,
-            };
-            match exact_path(&cs, x.agent, target, &cfg, stop) {
-                ExactOutcome::Found(_) => return true,
-                ExactOutcome::Unsupported => {}
-                _ => return false,
-            }
-        }
-        let cfg = LatticeConfig {
-            max_expansions: self.cfg.reach_budget,
-            ..self.cfg.sub.motion.lattice
-        };
-        lattice_path(&cs, x.agent, target, &[Vec2::ZERO], &cfg, stop).is_some()
+        let mut cfg = self.cfg.sub.motion;
+        cfg.exact.max_expansions = self.cfg.reach_budget;
+        cfg.lattice.max_expansions = self.cfg.reach_budget;
+        deterministic_path(&cs, Mover::Free, x.agent, target, &cfg, stop).is_ok()
     }
 
     /// `propose_subgoals(x, o)`: the raw candidates of the configured method, and the kept ones
