@@ -408,6 +408,10 @@ fn own_puzzles_drawn_off_the_grid_are_solved_with_valid_plans() {
         "l-corridor-offgrid",
         "pocket-23",
         "boxed-in",
+        "boxed-in-tight",
+        "boxed-in-tight-35",
+        "plate-pocket",
+        "plate-pocket-20",
     ] {
         let p = puzzle::load(&common::own(name)).expect("loads").puzzle;
         for seed in 0..3 {
@@ -419,6 +423,73 @@ fn own_puzzles_drawn_off_the_grid_are_solved_with_valid_plans() {
                 }
                 other => panic!("{name} seed {seed}: {other:?}"),
             }
+        }
+    }
+}
+
+/// Three plates block a turned dead-end hall, each beside a pocket that it fits with 1 cm to
+/// spare: only nudges of obstacles along their own axes find those places (random places in a
+/// 1 cm window are all but never drawn). Every plan is valid and pushes the first two plates at
+/// least 4 cm along their axes, within the window (no other place of theirs lets the agent by;
+/// the third may also leave by the hall's mouth), and nudges that made no way were dropped.
+#[test]
+fn plates_are_nudged_into_their_pockets() {
+    use std::time::{Duration, Instant};
+    use subgoal::plan::validate;
+    use subgoal::search::{ForwardSearch, Preset, SearchEvent, Status};
+    let p = puzzle::load(&common::own("plates-pockets-12"))
+        .expect("loads")
+        .puzzle;
+    for seed in 0..3 {
+        let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), seed);
+        let mut no_way = 0;
+        let deadline = Instant::now() + Duration::from_secs(60);
+        let plan = match s
+            .run(Some(deadline), |e| {
+                no_way += usize::from(matches!(e, SearchEvent::NoWay { .. }));
+            })
+            .clone()
+        {
+            Status::Solved(plan) => plan,
+            other => panic!("seed {seed}: {other:?}"),
+        };
+        validate(&p, &plan).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+        assert!(no_way > 0, "seed {seed}: no nudge was dropped");
+        for o in p
+            .objects
+            .iter()
+            .filter(|o| ["plate_1", "plate_2"].contains(&o.name.as_str()))
+        {
+            // The plate's last place: where its last carry ends, plus the grasp.
+            let end = plan
+                .segments
+                .iter()
+                .rev()
+                .find_map(|seg| match seg {
+                    Segment::Carry {
+                        object,
+                        grasp,
+                        path,
+                    } if *object == o.name => {
+                        let a = path.last().unwrap();
+                        Some(Vec2::new(a[0] + grasp[0], a[1] + grasp[1]))
+                    }
+                    _ => None,
+                })
+                .unwrap_or_else(|| panic!("seed {seed}: {} never moved", o.name));
+            let d = end - Vec2::from(o.shape.center);
+            let (sn, cs) = o.shape.angle.sin_cos();
+            let (along, across) = (cs * d.x + sn * d.y, -sn * d.x + cs * d.y);
+            assert!(
+                along.abs() >= 0.04,
+                "seed {seed}: {} moved {along} along",
+                o.name
+            );
+            assert!(
+                across.abs() <= 0.005,
+                "seed {seed}: {} moved {across} across",
+                o.name
+            );
         }
     }
 }

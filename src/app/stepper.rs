@@ -600,6 +600,7 @@ mod tests {
             object,
             raw: Vec::new(),
             kept: Vec::new(),
+            make_way: 0..0,
             density: Some(grid.clone()),
         };
         let n = DENSITY_GRIDS + 44;

@@ -184,9 +184,12 @@ pub struct SearchConfig {
     /// Size of the random subset of (filtered) candidates tried per object, besides the trivial
     /// subgoal.
     pub subset: usize,
-    /// Nudges: besides the trivial subgoal, every proposal for the goal object includes it moved
-    /// by each offset of a 7 x 7 grid (0, ±2.5, ±5, ±10 cm). Some passages are only passed by
-    /// inching the object a few centimeters per regrasp (the benchmark's Maze).
+    /// Nudges: besides the trivial subgoal, every proposal includes the object moved a little
+    /// along its own axes: the goal object by each offset of a 7 x 7 grid (0, ±2.5, ±5, ±10 cm),
+    /// since some passages are only passed by inching it a few centimeters per regrasp (the
+    /// benchmark's Maze); every other object by ±2.5, ±5, ±10 cm along one axis at a time, since
+    /// an obstacle may have to be pushed a few centimeters into a pocket that random places
+    /// almost never hit.
     pub nudges: bool,
     /// Expansions allowed to `reachable(x, o)` (tangents for the exact planner, lattice nodes
     /// for the lattice).

@@ -10,7 +10,7 @@ use rand::seq::SliceRandom;
 
 use super::config::{Method, SearchConfig};
 use super::events::Proposal;
-use super::{Counts, NUDGE_STEPS};
+use super::{Counts, NUDGE_STEPS, OBSTACLE_NUDGE_STEPS};
 use crate::geometry::{Mover, Vec2};
 use crate::lgp::Solver;
 use crate::motion::{CSpace, deterministic_path};
@@ -65,7 +65,7 @@ impl Context {
     }
 
     /// `propose_subgoals(x, o)`: the raw candidates of the configured method, and the kept ones
-    /// (filtered, a random subset, the nudges of the goal object, the trivial subgoal last).
+    /// (filtered, a random subset, the object's nudges, the trivial subgoal last).
     /// For Hum, the candidates are the Hum subgoals from index `hum_next` on (see
     /// [`subgoals::human_candidates`]).
     /// The time spent on raw candidates is added to `counts.subgoal_time`. Once `stop` fires
@@ -103,21 +103,50 @@ impl Context {
         kept.shuffle(rng);
         kept.truncate(cfg.subset);
         let here = x.objects[o];
-        if cfg.nudges && cfg.method != Method::Hum && o == task.goal_object() {
-            for dx in NUDGE_STEPS {
-                for dy in NUDGE_STEPS {
-                    if dx != 0.0 || dy != 0.0 {
-                        kept.push(here + Vec2::new(dx, dy));
-                    }
-                }
-            }
+        let first = kept.len();
+        if cfg.nudges && cfg.method != Method::Hum {
+            kept.extend(nudges(task, o, here));
         }
+        let make_way = if o == task.goal_object() {
+            first..first
+        } else {
+            first..kept.len()
+        };
         kept.push(here);
         Proposal {
             object: o,
             raw,
             kept,
+            make_way,
             density,
         }
+    }
+}
+
+/// The nudge subgoals of object `o` at `here`: small moves along the object's own axes (its
+/// `angle`, so that a rotated slot or pocket is entered straight). The goal object gets the
+/// whole grid `NUDGE_STEPS x NUDGE_STEPS` (48 moves): some passages are passed only by inching
+/// it along. Every other object gets the moves along one axis at a time
+/// (`OBSTACLE_NUDGE_STEPS` on each, 12 moves): an obstacle that only has to make way, pushed a
+/// few centimeters into a pocket or out of a door, where random places almost never land in
+/// the thin set of places that fit. Their configurations are kept only when they make way
+/// (an object the agent could not reach becomes reachable); else, in clutter, every obstacle's
+/// dozen small moves would each add a configuration that changes nothing.
+fn nudges(task: &Task, o: usize, here: Vec2) -> Vec<Vec2> {
+    let angle = task.puzzle().objects[o].shape.angle;
+    let (s, c) = angle.sin_cos();
+    let frame = |dx: f64, dy: f64| here + Vec2::new(c * dx - s * dy, s * dx + c * dy);
+    if o == task.goal_object() {
+        NUDGE_STEPS
+            .iter()
+            .flat_map(|&dx| NUDGE_STEPS.iter().map(move |&dy| (dx, dy)))
+            .filter(|&(dx, dy)| dx != 0.0 || dy != 0.0)
+            .map(|(dx, dy)| frame(dx, dy))
+            .collect()
+    } else {
+        OBSTACLE_NUDGE_STEPS
+            .iter()
+            .flat_map(|&d| [frame(d, 0.0), frame(0.0, d)])
+            .collect()
     }
 }

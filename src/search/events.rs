@@ -16,6 +16,9 @@ pub struct Proposal {
     pub object: usize,
     pub raw: Vec<Vec2>,
     pub kept: Vec<Vec2>,
+    /// The indices of `kept` that are nudges of an obstacle (not the goal object): their
+    /// configurations are kept only when they make way (see [`SearchEvent::NoWay`]).
+    pub make_way: std::ops::Range<usize>,
     pub density: Option<Arc<DensityGrid>>,
 }
 
@@ -81,6 +84,9 @@ pub enum SearchEvent {
     SubproblemFailed { from: usize, failure: Failure },
     /// A solved subproblem's configuration was rejected as too similar to others.
     Rejected { from: usize, object: usize, z: Vec2 },
+    /// A nudge of an obstacle was solved but its configuration was dropped: no object that the
+    /// agent could not reach before became reachable, so the small move made no way.
+    NoWay { from: usize, object: usize, z: Vec2 },
     /// The search found a plan; it passed the validator.
     Solved { node: usize, plan: Plan },
     /// A plan was found but failed the validator: a bug; the search goes on without it.
@@ -146,6 +152,11 @@ impl SearchEvent {
             SearchEvent::Rejected { from, object, z } => {
                 format!("x{from}: {} to {} rejected as similar", name(object), xy(z))
             }
+            SearchEvent::NoWay { from, object, z } => format!(
+                "x{from}: {} nudged to {} makes no way (no object became reachable)",
+                name(object),
+                xy(z)
+            ),
             SearchEvent::Solved { node, plan } => format!(
                 "x{node}: solved, {} segments, validated",
                 plan.segments.len()

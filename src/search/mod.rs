@@ -41,8 +41,10 @@ use tree::Tree;
 
 /// How many times a configuration may be expanded.
 pub const MAX_VISITS: u32 = 2;
-/// Offsets of the nudge subgoals along each axis, meters.
+/// Offsets of the goal object's nudge subgoals along each of its axes, meters (a 7 x 7 grid).
 pub const NUDGE_STEPS: [f64; 7] = [-0.1, -0.05, -0.025, 0.0, 0.025, 0.05, 0.1];
+/// Offsets of every other object's nudge subgoals, along one of its axes at a time, meters.
+pub const OBSTACLE_NUDGE_STEPS: [f64; 6] = [-0.1, -0.05, -0.025, 0.025, 0.05, 0.1];
 /// Restarts of the baseline alone before it gives up (each is a full skeleton search).
 pub const MBTS_RESTARTS: usize = 25;
 
@@ -301,8 +303,12 @@ impl ForwardSearch {
             return;
         }
         let kept = proposal.kept.clone();
+        let make_way = proposal.make_way.clone();
+        // The other objects the agent cannot reach in x, once a nudge of obstacle o asks: the
+        // nudge's configuration is kept only if it makes one of them reachable.
+        let mut unreachable: Option<Vec<usize>> = None;
         events.push(SearchEvent::SubgoalsProposed { node, proposal });
-        for z in kept {
+        for (k, z) in kept.into_iter().enumerate() {
             let full = cap_reached(
                 &mut self.status,
                 self.tree.nodes.len(),
@@ -352,6 +358,21 @@ impl ForwardSearch {
                 }
             };
             self.counts.solved_subproblems += 1;
+            if make_way.contains(&k) {
+                let blocked = unreachable.get_or_insert_with(|| {
+                    (0..x.objects.len())
+                        .filter(|&j| j != o && !ctx.reachable(x, j, &self.stop))
+                        .collect()
+                });
+                if !blocked.iter().any(|&j| ctx.reachable(&next, j, &self.stop)) {
+                    events.push(SearchEvent::NoWay {
+                        from: node,
+                        object: o,
+                        z,
+                    });
+                    continue;
+                }
+            }
             let cell = ctx.cfg.reject_cell;
             if ctx.cfg.reject && self.tree.too_similar(&next, cell) {
                 events.push(SearchEvent::Rejected {
