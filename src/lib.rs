@@ -36,6 +36,7 @@ pub mod optimize;
 pub mod palette;
 pub mod pcg;
 pub mod plan;
+pub mod proof;
 pub mod puzzle;
 #[cfg(feature = "rerun")]
 pub mod recording;

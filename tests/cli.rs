@@ -39,6 +39,7 @@ fn check_summarises_every_own_puzzle() {
     let (out, err) = text(&o);
     assert_eq!(o.status.code(), Some(0), "{err}");
     assert_eq!(out.lines().count(), files.len());
+    assert!(!err.contains("cannot be solved"), "{err}");
     let line = out
         .lines()
         .find(|l| l.contains("four-blocks"))
@@ -158,4 +159,40 @@ fn unknown_methods_and_planners_are_errors_that_name_the_known_ones() {
     let (_, err) = text(&o);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("'rnd'") && err.contains("btl-fpr"), "{err}");
+}
+
+/// A puzzle its walls prove unsolvable: `check` accepts the file and warns with the reason;
+/// `solve` ends before any search with exit 1 and the reason.
+#[test]
+fn unsolvable_puzzles_are_warned_about_and_end_at_once() {
+    for (name, reason) in [
+        (
+            "deep-pocket-17",
+            "cannot hold 'cube' anywhere in the goal region",
+        ),
+        (
+            "closed-room-25",
+            "the goal region is walled off from 'cube'",
+        ),
+    ] {
+        let f = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/unsolvable")
+            .join(format!("{name}.toml"));
+        let o = subgoal(&["check", s(&f)]);
+        let (out, err) = text(&o);
+        assert_eq!(o.status.code(), Some(0), "{name}: {err}");
+        assert!(out.contains(": ok: "), "{name}: {out}");
+        assert!(
+            err.contains("warning:") && err.contains(reason),
+            "{name}: {err}"
+        );
+        let o = subgoal(&["solve", s(&f), "--timeout", "60"]);
+        let (out, err) = text(&o);
+        assert_eq!(o.status.code(), Some(1), "{name}: {out}{err}");
+        assert!(
+            out.contains("cannot be solved") && out.contains(reason),
+            "{name}: {out}"
+        );
+        assert!(out.contains("0 iterations"), "{name}: {out}");
+    }
 }

@@ -449,6 +449,8 @@ fn step_is_cut_short(stop: subgoal::stop::Stop) {
     // the exact planner proves it in a few expansions, before any stop is read.
     let mut cfg = SearchConfig::default();
     cfg.sub.motion.planner = subgoal::motion::Planner::Lattice;
+    // Searched although its walls prove it unsolvable: the premise is a long search.
+    cfg.prove = false;
     let mut s = ForwardSearch::new(split_hall(), cfg, 0);
     s.set_stop(stop);
     let events = s.step();
@@ -498,6 +500,7 @@ fn a_deadline_or_a_cancel_ends_a_step_inside_its_first_query() {
             "0.2",
             "--planner",
             "lattice",
+            "--no-prove",
             "-v",
         ])
         .output()

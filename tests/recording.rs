@@ -106,7 +106,9 @@ struct Recorded {
 
 fn record_search(puzzle_file: &Path, method: &str, seed: u64, secs: u64, out: &Path) -> Recorded {
     let p = puzzle::load(puzzle_file).unwrap().puzzle;
-    let cfg = method.parse::<Preset>().unwrap().config();
+    let mut cfg = method.parse::<Preset>().unwrap().config();
+    // Search even a puzzle proven unsolvable: these tests record searches that fail.
+    cfg.prove = false;
     let mut rec = Recorder::create(out, &p, Some(cfg.method)).unwrap();
     let mut search = ForwardSearch::new(p, cfg, seed);
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(secs);
@@ -345,7 +347,13 @@ fn ctrl_c_stops_the_search_and_still_finishes_the_recording() {
     let out = tmp("interrupted.rrd");
     let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/goal-walled-in.toml");
     let child = Command::new(env!("CARGO_BIN_EXE_subgoal"))
-        .args(["solve", file.to_str().unwrap(), "--timeout", "120"])
+        .args([
+            "solve",
+            file.to_str().unwrap(),
+            "--timeout",
+            "120",
+            "--no-prove",
+        ])
         .args(["--rerun", out.to_str().unwrap()])
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::piped())

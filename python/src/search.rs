@@ -88,10 +88,13 @@ pub struct SolveResult {
     /// True when a plan was found (it passed the validator).
     #[pyo3(get)]
     solved: bool,
-    /// `"solved"`, `"exhausted"` (no configuration left), `"capped"` (stopped at
-    /// `max_configurations`) or `"timeout"`.
+    /// `"solved"`, `"unsolvable"` (proven from the walls before any search), `"exhausted"` (no
+    /// configuration left), `"capped"` (stopped at `max_configurations`) or `"timeout"`.
     #[pyo3(get)]
     status: &'static str,
+    /// Why the puzzle cannot be solved, when status is `"unsolvable"`; else None.
+    #[pyo3(get)]
+    unsolvable: Option<String>,
     /// The plan (optimized unless `optimize=False`), or None.
     #[pyo3(get)]
     plan: Option<Plan>,
@@ -142,8 +145,10 @@ impl SolveResult {
 /// anytime improvement follow the first plan, at most `improve_rounds` rounds, as
 /// `subgoal solve --improve --improve-rounds` do. The search stops unsolved, status
 /// `"capped"`, once it holds `max_configurations` configurations (`--max-configurations`).
+/// A puzzle whose walls prove it cannot be solved ends at once with status `"unsolvable"` and
+/// the reason in `SolveResult.unsolvable`, unless `prove=False` (`--no-prove`).
 #[pyfunction]
-#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "exact", demos = None, rerun = None, optimize = true, improve = 0.0, improve_rounds = None, max_configurations = subgoal::limits::DEFAULT_MAX_CONFIGURATIONS))]
+#[pyo3(signature = (puzzle, method = "rnd", seed = 0, timeout = 60.0, filter = true, prio = true, reject = true, planner = "exact", demos = None, rerun = None, optimize = true, improve = 0.0, improve_rounds = None, max_configurations = subgoal::limits::DEFAULT_MAX_CONFIGURATIONS, prove = true))]
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     py: Python<'_>,
@@ -161,6 +166,7 @@ pub fn solve(
     improve: f64,
     improve_rounds: Option<usize>,
     max_configurations: usize,
+    prove: bool,
 ) -> PyResult<SolveResult> {
     if max_configurations == 0 {
         return Err(PyValueError::new_err(
@@ -179,6 +185,7 @@ pub fn solve(
     }
     let mut cfg = config(method, filter, prio, reject, planner)?;
     cfg.max_configurations = max_configurations;
+    cfg.prove = prove;
     let p = with_demos(puzzle, demos)?;
     let t0 = Instant::now();
     let deadline = t0 + Duration::from_secs_f64(timeout);
@@ -280,8 +287,10 @@ pub fn solve(
         solved: plan.is_some(),
         status: match status {
             Status::Running => "timeout",
+            Status::Exhausted if search.unsolvable().is_some() => "unsolvable",
             ref s => status_name(s),
         },
+        unsolvable: search.unsolvable().map(ToString::to_string),
         raw_plan: raw_plan.or_else(|| plan.clone()),
         plan,
         optimize_time,
@@ -481,6 +490,16 @@ fn event_dict<'py>(
             d.set_item("object", name(object))?;
             d.set_item("z", xy(z))?;
             "Rejected"
+        }
+        SearchEvent::NoWay { from, object, z } => {
+            d.set_item("from", from)?;
+            d.set_item("object", name(object))?;
+            d.set_item("z", xy(z))?;
+            "NoWay"
+        }
+        SearchEvent::Unsolvable { reason } => {
+            d.set_item("reason", reason)?;
+            "Unsolvable"
         }
         SearchEvent::Solved { node, plan } => {
             d.set_item("node", node)?;

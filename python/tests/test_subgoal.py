@@ -237,8 +237,9 @@ def test_a_search_stops_at_its_cap_of_configurations():
         # Rnd+R (no filter, no prioritisation) runs for many seconds on maze-hard: far longer
         # than the half second before the signal, in many short iterations.
         (ROOT / "puzzles" / "maze-hard.toml", {"filter": False, "prio": False}),
-        # The split hall's first iteration is one long carry query: the signal lands in it.
-        (ROOT / "tests" / "data" / "split-hall.toml", {}),
+        # The split hall's first iteration is one long carry query: the signal lands in it
+        # (searched although its walls prove it unsolvable, which would end it at once).
+        (ROOT / "tests" / "data" / "split-hall.toml", {"prove": False}),
     ],
 )
 def test_ctrl_c_interrupts_a_running_search(path, kwargs):
@@ -257,3 +258,13 @@ def test_ctrl_c_interrupts_a_running_search(path, kwargs):
     # The search interrupted is not left running: a new one answers at once.
     r = subgoal.solve(subgoal.load(ROOT / "puzzles" / "free-cube.toml"), seed=0, timeout=60)
     assert r.solved
+
+
+def test_a_puzzle_its_walls_prove_unsolvable_ends_at_once_with_the_reason():
+    p = subgoal.load(ROOT / "tests" / "data" / "unsolvable" / "closed-room-25.toml")
+    r = subgoal.solve(p, timeout=60)
+    assert r.status == "unsolvable" and not r.solved and r.plan is None
+    assert "walled off from 'cube'" in r.unsolvable
+    assert r.counts["iterations"] == 0
+    r = subgoal.solve(p, timeout=0.5, prove=False)
+    assert r.status in ("timeout", "exhausted") and r.unsolvable is None

@@ -115,6 +115,7 @@ pub fn run_job(
             quality = Some((raw.carries, raw.length, done.0, done.1, first));
             "solved"
         }
+        Status::Exhausted if search.unsolvable().is_some() => "unsolvable",
         Status::Exhausted => "exhausted",
         Status::Capped => "capped",
         Status::Running => "timeout",

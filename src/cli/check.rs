@@ -2,12 +2,15 @@
 
 use std::path::PathBuf;
 
+use subgoal::proof::prove_unsolvable;
 use subgoal::puzzle::Puzzle;
+use subgoal::task::Task;
 
 /// Check puzzle files (.toml or .g) and print a one-line summary of each.
 ///
 /// Exits 0 when every file is a valid puzzle, 2 otherwise (each problem is printed with its
-/// file, line and field).
+/// file, line and field). A valid puzzle that its walls prove cannot be solved (docs/planner.md)
+/// gets a warning with the reason.
 #[derive(clap::Args)]
 #[command(
     after_help = "Example:\n  subgoal check puzzles/*.toml ../shared/benchmarks/puzzles/p3-maze.g"
@@ -65,6 +68,11 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                     .as_ref()
                     .map_or(String::new(), |r| format!("; read as {}", r.read_as));
                 println!("{}: ok: {}{dialect}", f.display(), summary(&l.puzzle));
+                if l.puzzle.goal_object().is_some()
+                    && let Some(reason) = prove_unsolvable(&Task::new(l.puzzle.clone()))
+                {
+                    eprintln!("warning: {}: cannot be solved: {reason}", f.display());
+                }
             }
             Err(e) => {
                 bad += 1;

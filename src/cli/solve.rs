@@ -50,6 +50,10 @@ pub struct Args {
     /// Report the plan as the search found it, without the plan optimizer.
     #[arg(long)]
     no_optimize: bool,
+    /// Search even when the walls prove the puzzle cannot be solved (by default `solve` then
+    /// ends at once, exit 1, with the reason; docs/planner.md).
+    #[arg(long)]
+    no_prove: bool,
     /// After the first plan, keep looking for better plans (fewer pick-places, then shorter)
     /// for this many seconds: the anytime improvement (docs/planner.md). 0: off.
     #[arg(long, value_name = "S", default_value_t = 0.0)]
@@ -84,6 +88,7 @@ fn config(args: &Args) -> SearchConfig {
         args.planner,
     );
     cfg.max_configurations = args.max_configurations;
+    cfg.prove = !args.no_prove;
     cfg
 }
 
@@ -253,6 +258,15 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                 eprintln!("wrote {}", out.display());
             }
             Ok(0)
+        }
+        Status::Exhausted if search.unsolvable().is_some() => {
+            let reason = search
+                .unsolvable()
+                .map(ToString::to_string)
+                .unwrap_or_default();
+            println!("not solved: {} cannot be solved: {reason}", p.name);
+            println!("{counts}");
+            Ok(1)
         }
         Status::Exhausted => {
             println!(

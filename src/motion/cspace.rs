@@ -69,6 +69,12 @@ impl CSpace {
                 });
             }
         }
+        Self::from_obstacles(obstacles, world.limits())
+    }
+
+    /// The C-space of given C-obstacles within `limits` (`[x_min, x_max, y_min, y_max]`,
+    /// meters): for a mover the [`World`] does not describe (an object alone, say).
+    pub fn from_obstacles(obstacles: Vec<CObstacle>, limits: [f64; 4]) -> Self {
         // The grid covers every obstacle's inflated bounds; outside it nothing is near.
         let mut lo = Vec2::splat(f64::INFINITY);
         let mut hi = Vec2::splat(f64::NEG_INFINITY);
@@ -102,7 +108,7 @@ impl CSpace {
         }
         Self {
             obstacles,
-            limits: world.limits(),
+            limits,
             buckets,
             grid_lo: lo,
             grid_w,

@@ -84,6 +84,9 @@ pub enum SearchEvent {
     SubproblemFailed { from: usize, failure: Failure },
     /// A solved subproblem's configuration was rejected as too similar to others.
     Rejected { from: usize, object: usize, z: Vec2 },
+    /// The walls prove the puzzle cannot be solved ([`crate::proof::prove_unsolvable`]): the
+    /// first step ends the search with this reason, before any iteration.
+    Unsolvable { reason: String },
     /// A nudge of an obstacle was solved but its configuration was dropped: no object that the
     /// agent could not reach before became reachable, so the small move made no way.
     NoWay { from: usize, object: usize, z: Vec2 },
@@ -152,6 +155,7 @@ impl SearchEvent {
             SearchEvent::Rejected { from, object, z } => {
                 format!("x{from}: {} to {} rejected as similar", name(object), xy(z))
             }
+            SearchEvent::Unsolvable { reason } => format!("the puzzle cannot be solved: {reason}"),
             SearchEvent::NoWay { from, object, z } => format!(
                 "x{from}: {} nudged to {} makes no way (no object became reachable)",
                 name(object),

@@ -31,6 +31,7 @@ use crate::keyframes::Place;
 use crate::lgp::SolveFailure;
 use crate::motion::CSpace;
 use crate::plan::{Plan, validate};
+use crate::proof::{Unsolvable, prove_unsolvable};
 use crate::puzzle::Puzzle;
 use crate::state::State;
 use crate::stop::Stop;
@@ -100,16 +101,26 @@ pub struct ForwardSearch {
     status: Status,
     counts: Counts,
     stop: Stop,
+    /// Why the puzzle cannot be solved, when the walls prove it: the first step then reports
+    /// it ([`SearchEvent::Unsolvable`]) and ends the search as [`Status::Exhausted`].
+    unsolvable: Option<Unsolvable>,
 }
 
 impl ForwardSearch {
     /// A search from the puzzle's start with the given configuration and seed. The puzzle must
-    /// be valid (see [`Puzzle::validate`]); one with no goal object is exhausted at once.
+    /// be valid (see [`Puzzle::validate`]); one with no goal object is exhausted at once. One that
+    /// [`prove_unsolvable`] proves cannot be solved (when `cfg.prove` is set) ends at its first
+    /// step, with the reason as an event and in [`ForwardSearch::unsolvable`].
     pub fn new(puzzle: Puzzle, cfg: SearchConfig, seed: u64) -> Self {
         let task = Task::new(puzzle);
         let x0 = task.start();
         let mut tree = Tree::default();
         tree.note_similar(&x0, cfg.reject_cell);
+        let unsolvable = if cfg.prove {
+            prove_unsolvable(&task)
+        } else {
+            None
+        };
         // A puzzle without a goal object is exhausted from the start and never scored.
         let (status, score) = if task.has_goal_object() {
             (Status::Running, task.score(&x0))
@@ -130,7 +141,14 @@ impl ForwardSearch {
             status,
             counts: Counts::default(),
             stop: Stop::never(),
+            unsolvable,
         }
+    }
+
+    /// Why the puzzle cannot be solved, when the exact geometry of its walls proves it: the
+    /// search ends at its first step, before any iteration.
+    pub fn unsolvable(&self) -> Option<&Unsolvable> {
+        self.unsolvable.as_ref()
     }
 
     /// Stop work inside a step once this instant has passed (the cancel flag, if any, kept);
@@ -216,6 +234,14 @@ impl ForwardSearch {
     pub fn step(&mut self) -> Vec<SearchEvent> {
         let mut events = Vec::new();
         if self.status != Status::Running {
+            return events;
+        }
+        if let Some(r) = &self.unsolvable {
+            self.status = Status::Exhausted;
+            events.push(SearchEvent::Unsolvable {
+                reason: r.to_string(),
+            });
+            events.push(SearchEvent::Exhausted);
             return events;
         }
         if self.ctx.cfg.method == Method::Mbts {
