@@ -81,3 +81,53 @@ fn a_blocked_place_fails_with_the_reason() {
     );
     assert_eq!(r.err(), Some(SubFailure::NoCarryPath));
 }
+
+/// The goal region of `pocket-window-23` is covered by the pocket's walls but for a strip 1 cm
+/// wide where the cube fits; with both walls moved 5 mm in, the strip has width 0 (the pocket is
+/// exactly the cube's width). One pick-place still puts the cube there at every seed: the
+/// keyframe program finds the place, the exact planner the carry into the pocket.
+#[test]
+fn a_goal_region_the_cube_fits_only_in_a_strip_of_width_zero_is_reached_in_one_pick_place() {
+    use subgoal::geometry::Vec2;
+    let base = puzzle::load(&common::own("pocket-window-23"))
+        .expect("loads")
+        .puzzle;
+    for squeeze in [0.0, 0.005] {
+        let mut p = base.clone();
+        for w in &mut p.walls {
+            let side = match w.name.as_str() {
+                "pocket_left" => -1.0,
+                "pocket_right" => 1.0,
+                _ => continue,
+            };
+            let (s, c) = w.shape.angle.sin_cos();
+            let n = Vec2::new(-s, c) * (side * squeeze);
+            w.shape.center = (Vec2::from(w.shape.center) + n).to_array();
+        }
+        p.validate().expect("valid");
+        let task = Task::new(p.clone());
+        let x0 = State::start(&p);
+        let gi = p.goal_object().expect("goal");
+        for seed in 0..10 {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut stats = SubStats::default();
+            let (step, x1) = sub_solve(
+                &task,
+                &x0,
+                Subgoal {
+                    object: gi,
+                    place: Place::InRegion(p.goal),
+                    grasp: None,
+                },
+                &SubSolveConfig::default(),
+                &subgoal::stop::Stop::never(),
+                &mut rng,
+                &mut stats,
+            )
+            .unwrap_or_else(|e| panic!("squeeze {squeeze}, seed {seed}: {e}"));
+            assert!(p.goal.contains(x1.objects[gi].to_array()));
+            validate(&p, &to_plan(&p, &[step]))
+                .unwrap_or_else(|e| panic!("squeeze {squeeze}, seed {seed}: {e}"));
+        }
+    }
+}

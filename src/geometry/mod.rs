@@ -4,11 +4,13 @@
 //! [`COLLISION_TOLERANCE`]; touching, and penetration up to it, is allowed. Several benchmark
 //! scenes have gaps exactly as wide as the agent, so this number is part of the model.
 
+mod outline;
 mod rounded_box;
 mod shape;
 mod sweep;
 mod world;
 
+pub use outline::{Piece, rounded_outline};
 pub use rounded_box::{RoundedBox, rotated_aabb};
 pub use shape::{Convex, SignedDistance};
 pub use sweep::{LOCATE, SweepMinimum, part_minimum};

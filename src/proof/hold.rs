@@ -7,95 +7,16 @@
 //! and a curve piece of half-length ds around its middle q are ruled out when
 //! h(center) < -tol - dz, or a(center + q) < -tol - (dz + ds + tol) (the last tol is the
 //! touch tolerance), or center + q is farther than that outside the limits. When every pair is
-//! ruled out, no carry can end in R. A pair whose centers are feasible outright is a witness
-//! that ends the search at once.
+//! ruled out, no carry can end in R. A pair whose centers are feasible (within half the
+//! tolerance) is a witness that ends the search at once.
 
-use std::f64::consts::TAU;
-
-use crate::geometry::{COLLISION_TOLERANCE, Convex, Vec2};
+use crate::geometry::{COLLISION_TOLERANCE, Convex, Vec2, rounded_outline};
 use crate::task::Task;
 
 /// Distance evaluations allowed before the search gives up undecided.
 const BUDGET: usize = 40_000;
 /// Cells and pieces smaller than this (meters) are not split further: undecided.
 const FINEST: f64 = 1e-7;
-
-/// A piece of the curve, parametrised on [0, 1].
-#[derive(Debug, Clone, Copy)]
-enum Piece {
-    Segment(Vec2, Vec2),
-    /// Counter-clockwise from angle `from` through `sweep` radians.
-    Arc {
-        center: Vec2,
-        radius: f64,
-        from: f64,
-        sweep: f64,
-    },
-}
-
-impl Piece {
-    fn at(&self, t: f64) -> Vec2 {
-        match *self {
-            Piece::Segment(a, b) => a + (b - a) * t,
-            Piece::Arc {
-                center,
-                radius,
-                from,
-                sweep,
-            } => {
-                let (s, c) = (from + sweep * t).sin_cos();
-                center + Vec2::new(c, s) * radius
-            }
-        }
-    }
-
-    /// A bound on |at(t) - at(t')| / |t - t'|.
-    fn lipschitz(&self) -> f64 {
-        match *self {
-            Piece::Segment(a, b) => (b - a).length(),
-            Piece::Arc { radius, sweep, .. } => radius * sweep,
-        }
-    }
-}
-
-/// The boundary of the convex core `core` (counter-clockwise vertices) inflated by `r`: the
-/// agent centers touching the object, relative to the object's center.
-fn touch_curve(core: &[Vec2], r: f64) -> Vec<Piece> {
-    let mut normals = Vec::new();
-    for i in 0..core.len() {
-        let e = core[(i + 1) % core.len()] - core[i];
-        if e.length() > 1e-12 {
-            normals.push((i, Vec2::new(e.y, -e.x) / e.length()));
-        }
-    }
-    if normals.is_empty() {
-        let center = core.first().copied().unwrap_or(Vec2::ZERO);
-        return vec![Piece::Arc {
-            center,
-            radius: r,
-            from: 0.0,
-            sweep: TAU,
-        }];
-    }
-    let mut out = Vec::new();
-    for k in 0..normals.len() {
-        let (i, n) = normals[k];
-        let (a, b) = (core[i], core[(i + 1) % core.len()]);
-        out.push(Piece::Segment(a + n * r, b + n * r));
-        let next = normals[(k + 1) % normals.len()].1;
-        let mut sweep = n.perp_dot(next).atan2(n.dot(next));
-        if sweep < 0.0 {
-            sweep += TAU;
-        }
-        out.push(Piece::Arc {
-            center: b,
-            radius: r,
-            from: n.y.atan2(n.x),
-            sweep,
-        });
-    }
-    out
-}
 
 /// A cell of the region in its own frame, and the curve intervals still alive in it.
 struct Cell {
@@ -141,7 +62,7 @@ pub fn goal_unholdable(task: &Task) -> bool {
     };
     let [x0, x1, y0, y1] = world.limits();
     let outside = |p: Vec2| (x0 - p.x).max(p.x - x1).max(y0 - p.y).max(p.y - y1);
-    let curve = touch_curve(&object.core_vertices(), object.radius() + agent.radius());
+    let curve = rounded_outline(&object.core_vertices(), object.radius() + agent.radius());
     let mut stack = vec![Cell {
         u: 0.0,
         v: 0.0,
@@ -175,7 +96,9 @@ pub fn goal_unholdable(task: &Task) -> bool {
             if ap < -tol - slack {
                 continue;
             }
-            if hz >= 0.0 && ap >= 0.0 && outside(p) <= 0.0 {
+            // Feasible within half the tolerance: a place the model accepts (a passage exactly
+            // as wide as the agent has clearance 0, give or take rounding).
+            if hz >= -tol / 2.0 && ap >= -tol / 2.0 && outside(p) <= 0.0 {
                 return false;
             }
             widest = widest.max(ds);
@@ -213,33 +136,4 @@ pub fn goal_unholdable(task: &Task) -> bool {
         }
     }
     true
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_touch_curve_of_a_box_is_its_rounded_outline() {
-        let core = [
-            Vec2::new(-0.1, -0.1),
-            Vec2::new(0.1, -0.1),
-            Vec2::new(0.1, 0.1),
-            Vec2::new(-0.1, 0.1),
-        ];
-        let curve = touch_curve(&core, 0.2);
-        assert_eq!(curve.len(), 8);
-        let total: f64 = curve.iter().map(Piece::lipschitz).sum();
-        // Four sides of 0.2 and a full circle of radius 0.2.
-        assert!((total - (0.8 + TAU * 0.2)).abs() < 1e-12, "{total}");
-        // Every point is at distance 0.2 from the square.
-        for piece in &curve {
-            for k in 0..=10 {
-                let p = piece.at(k as f64 / 10.0);
-                let d = Vec2::new((p.x.abs() - 0.1).max(0.0), (p.y.abs() - 0.1).max(0.0));
-                assert!((d.length() - 0.2).abs() < 1e-12, "{p:?}");
-            }
-        }
-        assert_eq!(touch_curve(&[Vec2::ZERO], 0.3).len(), 1);
-    }
 }

@@ -10,6 +10,10 @@
 //! distances. Gauss-Newton steps with a Levenberg damping solve it (nalgebra); every result is
 //! then re-checked exactly.
 
+mod window;
+
+pub use window::{WINDOW_SPACING, window_places};
+
 use nalgebra::{DMatrix, DVector};
 use rand::Rng;
 
@@ -341,8 +345,11 @@ pub fn object_fits(world: &World, state: &State, object: usize, z: Vec2) -> bool
 
 /// Searches keyframes for moving `object` from configuration `state` to `place`, from up to
 /// `attempts` initialisations (alternately the middle of each face of a polygonal object, in a
-/// random order, and random angles around it); returns every feasible result found (possibly none), in
-/// the order found, and the counts. Stops early, with what it found so far, once `stop` fires.
+/// random order, and random angles around it; places drawn in the region); when none is feasible
+/// and the place is a region, as many again from places on the boundary of the set where the
+/// object fits in it ([`window_places`]: a thin window). Returns every feasible result found
+/// (possibly none), in the order found, and the counts. Stops early, with what it found so far,
+/// once `stop` fires.
 pub fn keyframes(
     world: &World,
     state: &State,
@@ -363,18 +370,21 @@ pub fn keyframes(
     };
     let mut out = Vec::new();
     let mut stats = KeyframeStats::default();
+    // Every other initialisation, while faces last, starts at the middle of a face.
+    let grasp0 = |i: usize, rng: &mut dyn rand::RngCore| {
+        if i.is_multiple_of(2) && i / 2 < faces.len() {
+            faces[(first_face + i / 2) % faces.len()]
+        } else {
+            let theta = rng.random_range(0.0..std::f64::consts::TAU);
+            c + Vec2::new(theta.cos(), theta.sin()) * reach
+        }
+    };
     for i in 0..attempts {
         if stop.stopped() {
             break;
         }
         stats.attempts += 1;
-        // Every other initialisation, while faces last, starts at the middle of a face.
-        let p0 = if i % 2 == 0 && i / 2 < faces.len() {
-            faces[(first_face + i / 2) % faces.len()]
-        } else {
-            let theta = rng.random_range(0.0..std::f64::consts::TAU);
-            c + Vec2::new(theta.cos(), theta.sin()) * reach
-        };
+        let p0 = grasp0(i, rng);
         let z0 = match place {
             Place::At(z) => z,
             Place::InRegion(g) => {
@@ -394,6 +404,27 @@ pub fn keyframes(
         if let Some(k) = prob.feasible(p, z) {
             stats.feasible += 1;
             out.push(k);
+        }
+    }
+    // Nothing from places drawn in the region: the places that fit may be a thin window there.
+    // As many initialisations again start on the window's boundary (see [`window_places`]).
+    if let Place::InRegion(g) = place
+        && out.is_empty()
+        && !stop.stopped()
+    {
+        let window = window_places(world, state, object, &g);
+        for i in 0..attempts.min(window.len()) {
+            if stop.stopped() {
+                break;
+            }
+            stats.attempts += 1;
+            let p0 = grasp0(i, rng);
+            let z0 = window[rng.random_range(0..window.len())];
+            let (p, z) = prob.solve(p0, z0);
+            if let Some(k) = prob.feasible(p, z) {
+                stats.feasible += 1;
+                out.push(k);
+            }
         }
     }
     (out, stats)
