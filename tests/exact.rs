@@ -413,6 +413,7 @@ fn own_puzzles_drawn_off_the_grid_are_solved_with_valid_plans() {
         "plate-pocket",
         "plate-pocket-20",
         "pocket-window-23",
+        "walled-goal-rotated",
     ] {
         let p = puzzle::load(&common::own(name)).expect("loads").puzzle;
         for seed in 0..3 {
