@@ -1,4 +1,5 @@
-//! Criterion benchmarks of the motion planners on fixed queries and of sub_solve.
+//! Criterion benchmarks of the motion planners on fixed queries, of sub_solve and of the
+//! unsolvability proofs.
 //! Run with `cargo bench --bench planner`.
 
 use std::hint::black_box;
@@ -162,5 +163,33 @@ fn subproblems(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, motion_queries, subproblems);
+/// The proofs run before every search: on puzzles that have a plan (each ends at a witness or at
+/// the first path found) and on the unsolvable examples (each ends with its proof).
+fn proofs(c: &mut Criterion) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let cases = [
+        ("four-blocks", dir.join("puzzles/four-blocks.toml")),
+        ("maze-hard", dir.join("puzzles/maze-hard.toml")),
+        (
+            "pocket-window-23",
+            dir.join("puzzles/pocket-window-23.toml"),
+        ),
+        (
+            "deep-pocket-17",
+            dir.join("tests/data/unsolvable/deep-pocket-17.toml"),
+        ),
+        (
+            "closed-room-25",
+            dir.join("tests/data/unsolvable/closed-room-25.toml"),
+        ),
+    ];
+    for (name, f) in cases {
+        let task = Task::new(puzzle::load(&f).expect("loads").puzzle);
+        c.bench_function(&format!("prove/{name}"), |b| {
+            b.iter(|| black_box(subgoal::proof::prove_unsolvable(&task)))
+        });
+    }
+}
+
+criterion_group!(benches, motion_queries, subproblems, proofs);
 criterion_main!(benches);

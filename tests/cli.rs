@@ -162,7 +162,8 @@ fn unknown_methods_and_planners_are_errors_that_name_the_known_ones() {
 }
 
 /// A puzzle its walls prove unsolvable: `check` accepts the file and warns with the reason;
-/// `solve` ends before any search with exit 1 and the reason.
+/// `solve` ends in its first iteration (no subproblem) with exit 1 and the reason, also with the
+/// baseline.
 #[test]
 fn unsolvable_puzzles_are_warned_about_and_end_at_once() {
     for (name, reason) in [
@@ -193,6 +194,6 @@ fn unsolvable_puzzles_are_warned_about_and_end_at_once() {
             out.contains("cannot be solved") && out.contains(reason),
             "{name}: {out}"
         );
-        assert!(out.contains("0 iterations"), "{name}: {out}");
+        assert!(out.contains("1 iterations, 0 subproblems"), "{name}: {out}");
     }
 }

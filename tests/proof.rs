@@ -121,14 +121,15 @@ fn a_room_whose_door_is_narrower_than_the_cube_is_walled_off() {
             );
             if proven {
                 let mut s = ForwardSearch::new(p, Preset::RndFpr.config(), 0);
-                assert!(s.unsolvable().is_some());
                 let events = s.step();
                 assert!(
-                    matches!(&events[0], SearchEvent::Unsolvable { reason } if reason.contains("walled off")),
+                    events.iter().any(|e| matches!(e, SearchEvent::Unsolvable { reason } if reason.contains("walled off"))),
                     "{events:?}"
                 );
+                assert!(s.unsolvable().is_some());
                 assert_eq!(s.status(), &Status::Exhausted);
-                assert_eq!(s.counts().iterations, 0);
+                assert_eq!(s.counts().iterations, 1);
+                assert_eq!(s.counts().subproblems, 0);
             } else if k < 2 {
                 // The cube pushed in through the exact-width door.
                 let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 0);

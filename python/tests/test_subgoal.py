@@ -265,6 +265,6 @@ def test_a_puzzle_its_walls_prove_unsolvable_ends_at_once_with_the_reason():
     r = subgoal.solve(p, timeout=60)
     assert r.status == "unsolvable" and not r.solved and r.plan is None
     assert "walled off from 'cube'" in r.unsolvable
-    assert r.counts["iterations"] == 0
+    assert r.counts["iterations"] == 1 and r.counts["subproblems"] == 0
     r = subgoal.solve(p, timeout=0.5, prove=False)
     assert r.status in ("timeout", "exhausted") and r.unsolvable is None

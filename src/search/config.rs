@@ -205,8 +205,9 @@ pub struct SearchConfig {
     /// Every subproblem's settings, the motion planner among them (`sub.motion`), shared by the
     /// subproblems of Alg. 1, of the inner solver and of the baseline.
     pub sub: SubSolveConfig,
-    /// Prove first, from the walls alone, whether the puzzle cannot be solved
-    /// ([`crate::proof::prove_unsolvable`]); a proven puzzle ends the search at once.
+    /// Once the original problem from x0 has failed, prove from the walls alone whether the
+    /// puzzle cannot be solved ([`crate::proof::prove_unsolvable`]); a proven puzzle ends the
+    /// search at once.
     pub prove: bool,
     /// The most configurations the list L may hold; reaching it ends the search as
     /// [`Status::Capped`](crate::search::Status::Capped). At least 1 (x0).

@@ -85,7 +85,8 @@ pub enum SearchEvent {
     /// A solved subproblem's configuration was rejected as too similar to others.
     Rejected { from: usize, object: usize, z: Vec2 },
     /// The walls prove the puzzle cannot be solved ([`crate::proof::prove_unsolvable`]): the
-    /// first step ends the search with this reason, before any iteration.
+    /// search ends with this reason in its first iteration, once the original problem from x0
+    /// has failed.
     Unsolvable { reason: String },
     /// A nudge of an obstacle was solved but its configuration was dropped: no object that the
     /// agent could not reach before became reachable, so the small move made no way.

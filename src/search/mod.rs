@@ -101,26 +101,25 @@ pub struct ForwardSearch {
     status: Status,
     counts: Counts,
     stop: Stop,
-    /// Why the puzzle cannot be solved, when the walls prove it: the first step then reports
-    /// it ([`SearchEvent::Unsolvable`]) and ends the search as [`Status::Exhausted`].
+    /// Why the puzzle cannot be solved, once the walls proved it (reported as
+    /// [`SearchEvent::Unsolvable`]; the search is then [`Status::Exhausted`]).
     unsolvable: Option<Unsolvable>,
+    /// Whether the proof has run (it runs at most once).
+    proof_tried: bool,
 }
 
 impl ForwardSearch {
     /// A search from the puzzle's start with the given configuration and seed. The puzzle must
     /// be valid (see [`Puzzle::validate`]); one with no goal object is exhausted at once. One that
-    /// [`prove_unsolvable`] proves cannot be solved (when `cfg.prove` is set) ends at its first
-    /// step, with the reason as an event and in [`ForwardSearch::unsolvable`].
+    /// [`prove_unsolvable`] proves cannot be solved (when `cfg.prove` is set) ends in its first
+    /// iteration, as soon as the original problem from x0 has failed once (so a puzzle solved at
+    /// once never pays for the proof), with the reason as an event and in
+    /// [`ForwardSearch::unsolvable`].
     pub fn new(puzzle: Puzzle, cfg: SearchConfig, seed: u64) -> Self {
         let task = Task::new(puzzle);
         let x0 = task.start();
         let mut tree = Tree::default();
         tree.note_similar(&x0, cfg.reject_cell);
-        let unsolvable = if cfg.prove {
-            prove_unsolvable(&task)
-        } else {
-            None
-        };
         // A puzzle without a goal object is exhausted from the start and never scored.
         let (status, score) = if task.has_goal_object() {
             (Status::Running, task.score(&x0))
@@ -141,12 +140,13 @@ impl ForwardSearch {
             status,
             counts: Counts::default(),
             stop: Stop::never(),
-            unsolvable,
+            unsolvable: None,
+            proof_tried: false,
         }
     }
 
-    /// Why the puzzle cannot be solved, when the exact geometry of its walls proves it: the
-    /// search ends at its first step, before any iteration.
+    /// Why the puzzle cannot be solved, when the exact geometry of its walls proved it: the
+    /// search ended in its first iteration.
     pub fn unsolvable(&self) -> Option<&Unsolvable> {
         self.unsolvable.as_ref()
     }
@@ -236,14 +236,6 @@ impl ForwardSearch {
         if self.status != Status::Running {
             return events;
         }
-        if let Some(r) = &self.unsolvable {
-            self.status = Status::Exhausted;
-            events.push(SearchEvent::Unsolvable {
-                reason: r.to_string(),
-            });
-            events.push(SearchEvent::Exhausted);
-            return events;
-        }
         if self.ctx.cfg.method == Method::Mbts {
             self.step_baseline(&mut events);
             return events;
@@ -291,6 +283,8 @@ impl ForwardSearch {
             if self.status != Status::Running {
                 return events;
             }
+        } else if self.proven(&mut events) {
+            return events;
         }
 
         // One free-agent C-space of x serves every subproblem from it.
@@ -461,7 +455,29 @@ impl ForwardSearch {
         });
         if let Ok(tail) = result {
             self.finish(0, tail, events);
+        } else {
+            self.proven(events);
         }
+    }
+
+    /// Runs the proof the first time the original problem fails (when `cfg.prove` is set):
+    /// if the walls prove the puzzle unsolvable, reports why, ends the search as
+    /// [`Status::Exhausted`] and returns `true`.
+    fn proven(&mut self, events: &mut Vec<SearchEvent>) -> bool {
+        if self.proof_tried || !self.ctx.cfg.prove {
+            return false;
+        }
+        self.proof_tried = true;
+        let Some(r) = prove_unsolvable(&self.ctx.task) else {
+            return false;
+        };
+        events.push(SearchEvent::Unsolvable {
+            reason: r.to_string(),
+        });
+        events.push(SearchEvent::Exhausted);
+        self.unsolvable = Some(r);
+        self.status = Status::Exhausted;
+        true
     }
 
     /// One turn of the run loop every front end shares (the CLI, the bench, the improvement
