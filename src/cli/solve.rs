@@ -41,7 +41,8 @@ pub struct Args {
     /// Time budget, seconds.
     #[arg(long, default_value_t = 60.0)]
     timeout: f64,
-    /// Motion planner: lattice (exact, scene-aligned) or rrt (RRT-Connect).
+    /// Motion planner: exact (shortest paths over the tangent graph, complete; the default),
+    /// lattice (A* on scene-aligned lattices) or rrt (RRT-Connect).
     #[arg(long, value_enum, default_value_t = Planner::Exact)]
     planner: Planner,
     /// A demonstration file with Hum subgoals for the scene (see docs/puzzle-format.md).
