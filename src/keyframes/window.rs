@@ -6,7 +6,7 @@
 //! lie in every such window, however thin: a strip of width 0 is itself on two outlines.
 
 use crate::geometry::{Grasp, Mover, Vec2, World, rounded_outline};
-use crate::motion::Polygon;
+use crate::motion::CObstacle;
 use crate::puzzle::GoalRegion;
 use crate::state::State;
 
@@ -26,7 +26,6 @@ pub fn window_places(
     region: &GoalRegion,
 ) -> Vec<Vec2> {
     let shape = world.object_shape(object);
-    let reflected: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| -v).collect();
     let center = Vec2::from(region.center);
     let half_diag = Vec2::from(region.size).length() / 2.0;
     let mover = Mover::Carry(Grasp {
@@ -34,14 +33,14 @@ pub fn window_places(
         offset: Vec2::ZERO,
     });
     let mut out = Vec::new();
-    for (_, obstacle, at) in world.obstacles(&state.objects, mover) {
+    for (id, obstacle, at) in world.obstacles(&state.objects, mover) {
         // Its C-obstacle lies within both bounding radii of `at`.
         if (at - center).length() > obstacle.bounding_radius() + shape.bounding_radius() + half_diag
         {
             continue;
         }
-        let core = Polygon::minkowski(&obstacle.core_vertices(), at, &reflected, Vec2::ZERO);
-        for piece in rounded_outline(core.vertices(), obstacle.radius() + shape.radius()) {
+        let c = CObstacle::of(shape, Vec2::ZERO, obstacle, at, id);
+        for piece in rounded_outline(c.core.vertices(), c.radius) {
             let n = (piece.lipschitz() / WINDOW_SPACING).ceil().max(1.0) as usize;
             for k in 0..=n {
                 let z = piece.at(k as f64 / n as f64);

@@ -7,7 +7,7 @@
 //! clearance 0, which a planner can follow.
 
 use super::polygon::Polygon;
-use crate::geometry::{COLLISION_TOLERANCE, Mover, Obstacle, Vec2, World};
+use crate::geometry::{COLLISION_TOLERANCE, Convex, Mover, Obstacle, Vec2, World};
 
 /// Penetration the planners allow themselves (meters): half the model's tolerance, so that every
 /// path they return passes the validator with room for rounding.
@@ -26,6 +26,35 @@ pub struct CObstacle {
     pub radius: f64,
     /// What the mover hits there.
     pub obstacle: Obstacle,
+}
+
+impl CObstacle {
+    /// The positions of a moving convex `part`, carried at `offset` from the reference point,
+    /// where it overlaps `shape` at `at`: `at - offset + (core of shape (+) reflected core of
+    /// part)`, inflated by both radii.
+    pub fn of(part: &Convex, offset: Vec2, shape: &Convex, at: Vec2, obstacle: Obstacle) -> Self {
+        let reflected: Vec<Vec2> = part.core_vertices().into_iter().map(|v| -v).collect();
+        Self {
+            core: Polygon::minkowski(&shape.core_vertices(), at - offset, &reflected, Vec2::ZERO),
+            radius: shape.radius() + part.radius(),
+            obstacle,
+        }
+    }
+
+    /// This C-obstacle shrunk by `d` meters (its radius first, then its core); `None` when it
+    /// is thinner than that and vanishes.
+    pub fn shrunk(&self, d: f64) -> Option<Self> {
+        let (core, radius) = if self.radius >= d {
+            (self.core.clone(), self.radius - d)
+        } else {
+            (self.core.shrunk(d - self.radius)?, 0.0)
+        };
+        Some(Self {
+            core,
+            radius,
+            obstacle: self.obstacle,
+        })
+    }
 }
 
 /// The free space of one mover among walls and objects at fixed positions.
@@ -53,20 +82,11 @@ impl CSpace {
     pub fn ignoring(world: &World, objects: &[Vec2], mover: Mover, ignored: Option<usize>) -> Self {
         let mut obstacles = Vec::new();
         for (part, offset, _) in world.parts(mover, Vec2::ZERO) {
-            // Reflected part: positions p with part at p + offset overlapping obstacle at c are
-            // p in c - offset + (core_obstacle (+) -core_part).
-            let reflected: Vec<Vec2> = part.core_vertices().into_iter().map(|v| -v).collect();
             for (obstacle, shape, c) in world.obstacles(objects, mover) {
                 if matches!((obstacle, ignored), (Obstacle::Object(i), Some(j)) if i == j) {
                     continue;
                 }
-                let core =
-                    Polygon::minkowski(&shape.core_vertices(), c - offset, &reflected, Vec2::ZERO);
-                obstacles.push(CObstacle {
-                    core,
-                    radius: shape.radius() + part.radius(),
-                    obstacle,
-                });
+                obstacles.push(CObstacle::of(part, offset, shape, c, obstacle));
             }
         }
         Self::from_obstacles(obstacles, world.limits())

@@ -125,12 +125,17 @@ pub fn plan_in(
     if !cs.is_free(goal) {
         return Err(MotionFailure::GoalInCollision);
     }
-    let path = match cfg.planner {
-        Planner::Exact | Planner::Lattice => {
-            return deterministic_path(cs, mover, start, goal, cfg, stop);
-        }
-        Planner::RrtConnect => rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, stop, rng),
-    };
+    match cfg.planner {
+        Planner::Exact | Planner::Lattice => deterministic_path(cs, mover, start, goal, cfg, stop),
+        Planner::RrtConnect => found(
+            rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, stop, rng),
+            stop,
+        ),
+    }
+}
+
+/// A planner's answer as a result: no path is [`MotionFailure::Stopped`] once `stop` fired.
+fn found(path: Option<Vec<Vec2>>, stop: &Stop) -> Result<Vec<Vec2>, MotionFailure> {
     match path {
         Some(p) => Ok(p),
         None if stop.stopped() => Err(MotionFailure::Stopped),
@@ -164,9 +169,8 @@ pub fn deterministic_path(
         // Put the carried object's center on lattice points too.
         origins.push(-g.offset);
     }
-    match lattice_path(cs, start, goal, &origins, &cfg.lattice, stop) {
-        Some(p) => Ok(p),
-        None if stop.stopped() => Err(MotionFailure::Stopped),
-        None => Err(MotionFailure::NoPath),
-    }
+    found(
+        lattice_path(cs, start, goal, &origins, &cfg.lattice, stop),
+        stop,
+    )
 }

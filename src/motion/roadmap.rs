@@ -17,7 +17,7 @@
 
 use std::f64::consts::TAU;
 
-use super::cspace::{CSpace, PLAN_MARGIN};
+use super::cspace::{CObstacle, CSpace, PLAN_MARGIN};
 use super::polygon::Polygon;
 use crate::geometry::Vec2;
 
@@ -193,14 +193,9 @@ impl Roadmap {
     pub fn new(cs: &CSpace) -> Self {
         let mut obstacles = Vec::with_capacity(cs.obstacles().len());
         for o in cs.obstacles() {
-            let (core, radius) = if o.radius >= SHRINK {
-                (o.core.clone(), o.radius - SHRINK)
-            } else {
-                match o.core.shrunk(SHRINK - o.radius) {
-                    Some(c) => (c, 0.0),
-                    // Thinner than the tolerance: the model lets the mover through.
-                    None => continue,
-                }
+            // Thinner than the shrink: the model lets the mover through.
+            let Some(CObstacle { core, radius, .. }) = o.shrunk(SHRINK) else {
+                continue;
             };
             let (lo, hi) = core.bounds();
             obstacles.push(Rounded {

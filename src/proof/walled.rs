@@ -10,9 +10,7 @@
 //! first, so that a path allowed by the tolerance is never missed.
 
 use crate::geometry::{COLLISION_TOLERANCE, Obstacle, Vec2};
-use crate::motion::{
-    CObstacle, CSpace, ExactConfig, ExactOutcome, Polygon, Roadmap, exact_path_in,
-};
+use crate::motion::{CObstacle, CSpace, ExactConfig, ExactOutcome, Roadmap, exact_path_in};
 use crate::stop::Stop;
 use crate::task::Task;
 
@@ -24,25 +22,13 @@ fn object_cspace(task: &Task, o: usize) -> CSpace {
     let world = task.world();
     let object = world.object_shape(o);
     let tol = COLLISION_TOLERANCE;
-    let reflected: Vec<Vec2> = object.core_vertices().into_iter().map(|v| -v).collect();
-    let mut obstacles = Vec::new();
-    for (i, (wall, c)) in world.walls().enumerate() {
-        let core = Polygon::minkowski(&wall.core_vertices(), c, &reflected, Vec2::ZERO);
-        let radius = wall.radius() + object.radius();
-        let (core, radius) = if radius >= tol {
-            (core, radius - tol)
-        } else {
-            match core.shrunk(tol - radius) {
-                Some(core) => (core, 0.0),
-                None => continue,
-            }
-        };
-        obstacles.push(CObstacle {
-            core,
-            radius,
-            obstacle: Obstacle::Wall(i),
-        });
-    }
+    let obstacles = world
+        .walls()
+        .enumerate()
+        .filter_map(|(i, (wall, c))| {
+            CObstacle::of(object, Vec2::ZERO, wall, c, Obstacle::Wall(i)).shrunk(tol)
+        })
+        .collect();
     let grow = world.agent_shape().radius() + object.bounding_radius() + tol;
     let [x0, x1, y0, y1] = world.limits();
     CSpace::from_obstacles(obstacles, [x0 - grow, x1 + grow, y0 - grow, y1 + grow])

@@ -289,28 +289,35 @@ impl ForwardSearch {
 
         // One free-agent C-space of x serves every subproblem from it.
         let free = CSpace::new(self.ctx.task.world(), &x.objects, Mover::Free);
+        // `reachable(x, o)` per object, asked at most once per step: by the object's own
+        // expansion and by the make-way test of the other objects' nudges.
+        let mut reach = vec![None; x.objects.len()];
         for o in 0..x.objects.len() {
             if self.late() || self.status != Status::Running {
                 break;
             }
-            self.expand(node, &x, o, &free, &mut events);
+            self.expand(node, &x, o, &free, &mut reach, &mut events);
         }
         events
     }
 
     /// Expands configuration `node` (= `x`, whose free-agent C-space is `free`) for object `o`:
     /// `reachable`, `propose_subgoals`, then one subproblem per kept subgoal, adding the
-    /// configurations that `rej` lets in.
+    /// configurations that `rej` lets in. `reach` caches `reachable(x, j)` for this step.
+    #[allow(clippy::too_many_arguments)]
     fn expand(
         &mut self,
         node: usize,
         x: &State,
         o: usize,
         free: &CSpace,
+        reach: &mut [Option<bool>],
         events: &mut Vec<SearchEvent>,
     ) {
         let ctx = &self.ctx;
-        if !ctx.reachable(x, o, &self.stop) {
+        let stop = &self.stop;
+        let mut reachable = |j: usize| *reach[j].get_or_insert_with(|| ctx.reachable(x, j, stop));
+        if !reachable(o) {
             if self.stop.stopped() {
                 return;
             }
@@ -381,7 +388,7 @@ impl ForwardSearch {
             if make_way.contains(&k) {
                 let blocked = unreachable.get_or_insert_with(|| {
                     (0..x.objects.len())
-                        .filter(|&j| j != o && !ctx.reachable(x, j, &self.stop))
+                        .filter(|&j| j != o && !reachable(j))
                         .collect()
                 });
                 if !blocked.iter().any(|&j| ctx.reachable(&next, j, &self.stop)) {
