@@ -302,3 +302,47 @@ fn solve_improve_reports_the_rounds_and_a_round_limit_reproduces_the_plan() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--improve"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_carry_cut_short_saves_the_walk_round_the_ring() {
+    // O-Room: the agent walks round the ring to pull the cube west from its corner, pushes it
+    // along the south corridor and up the west one. Put down after a few centimetres, the cube
+    // leaves the agent room to step round it and push from the east: the place pass cuts the
+    // first carry short, and the walk round the ring goes.
+    let Some(p) = common::benchmark("puzzles/p7-o-room.g") else {
+        return;
+    };
+    let task = Task::new(p.clone());
+    let cube = p.goal_object().expect("a goal object");
+    let cfg = SubSolveConfig::default();
+    let stop = subgoal::stop::Stop::never();
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let mut stats = SubStats::default();
+    let mut state = task.start();
+    let mut steps = Vec::new();
+    for (place, offset) in [
+        (Vec2::new(0.45, -1.5), Vec2::new(0.35, 0.0)),
+        (Vec2::new(-1.608, -1.39), Vec2::new(-0.35, 0.12)),
+        (Vec2::new(-1.66, 1.6), Vec2::new(0.0, 0.35)),
+    ] {
+        let (pp, next) = subgoal::optimize::skeleton::with_grasp(
+            &task, &state, cube, place, offset, &cfg, &stop, &mut rng, &mut stats,
+        )
+        .expect("the carry plans");
+        steps.push(pp);
+        state = next;
+    }
+    let raw = to_plan(&p, &steps);
+    let summary = validate(&p, &raw).expect("the made-up plan is valid");
+    assert_eq!(summary.carries, 3);
+    // The keyframe program is randomised: most optimizer seeds find the grasp from the corner.
+    let mut cut = 0;
+    for seed in 0..4 {
+        let o = optimize(&task, &raw, &OptimizeConfig::default(), seed, None);
+        assert_no_worse(&p, &raw, &o);
+        if o.accepted[2] >= 1 && o.optimized.length < 0.6 * o.raw.length {
+            cut += 1;
+        }
+    }
+    assert!(cut >= 3, "{cut} of 4 seeds cut the walk round the ring");
+}

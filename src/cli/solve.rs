@@ -232,13 +232,14 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             println!("{counts}");
             if let Some(o) = &optimized {
                 println!(
-                    "raw plan: path length {:.3} m, {} pick-places; optimized in {:.3} s ({} removed, {} merged, {} regrasped{})",
+                    "raw plan: path length {:.3} m, {} pick-places; optimized in {:.3} s ({} removed, {} merged, {} re-placed, {} regrasped{})",
                     o.raw.length,
                     o.raw.carries,
                     o.time.as_secs_f64(),
                     o.accepted[0],
                     o.accepted[1],
                     o.accepted[2],
+                    o.accepted[3],
                     if o.cut_short {
                         ", cut short by the budget"
                     } else {

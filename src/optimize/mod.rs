@@ -15,13 +15,19 @@
 //!    object (the first carry takes the object where the later one put it); and **split**
 //!    three consecutive carries of one object into two: the first takes the object to a place
 //!    it passes on the other two, one carry with any grasp takes it on from there;
-//! 3. **regrasp**: choose, for every carry, the grasp (and for the goal object's last carry,
+//! 3. **place**: cut a carry short, for a carry whose object is carried again later: the object
+//!    is put down at a point it passes on the carry (denser near the carry's start), the carry
+//!    after it is planned again, both with the grasps of shortest straight-line bound, and the
+//!    rest realised as before. Where a carry ends decides where the agent stands and so which
+//!    way it can walk to the next grasp: in O-Room, a cube put down a few centimetres out of its
+//!    corner lets the agent step round it instead of walking round the ring;
+//! 4. **regrasp**: choose, for every carry, the grasp (and for the goal object's last carry,
 //!    the place in the goal region) that makes the approach, the carry and the next approach
 //!    shortest. Changing one carry's grasp changes only where the agent stands after it, so
 //!    the three paths are all it affects.
 //!
-//! The first two passes repeat until a round changes nothing, at most
-//! [`OptimizeConfig::rounds`] times, or until the deadline; the third runs once, in plan order. Paths are planned by the same motion planner as the search's
+//! The first three passes repeat until a round changes nothing, at most
+//! [`OptimizeConfig::rounds`] times, or until the deadline; the fourth runs once, in plan order. Paths are planned by the same motion planner as the search's
 //! ([`crate::motion`]). One seeded RNG drives the keyframe program: the same plan and seed give
 //! the same result. The result is never worse than the input: pick-places never increase, and
 //! the length never exceeds the input's.
@@ -120,8 +126,8 @@ pub struct Optimized {
     pub raw: Quality,
     /// The result's quality.
     pub optimized: Quality,
-    /// Changes accepted, by pass: remove, merge (and split), regrasp.
-    pub accepted: [usize; 3],
+    /// Changes accepted, by pass: remove, merge (and split), place, regrasp.
+    pub accepted: [usize; 4],
     /// Candidates realised and validated.
     pub candidates: usize,
     /// Whether the deadline cut the passes short.
@@ -154,7 +160,12 @@ impl Optimizer<'_> {
     /// Realises `steps` after the best plan's first `k` carries and offers the result; returns
     /// whether it was taken.
     fn try_after(&mut self, k: usize, steps: &[skeleton::Step]) -> bool {
-        let prefix = self.best.prefix(k);
+        self.try_after_from(self.best.prefix(k), steps)
+    }
+
+    /// Realises `steps` after `prefix` (a realisation from the start) and offers the result;
+    /// returns whether it was taken.
+    fn try_after_from(&mut self, prefix: Realised, steps: &[skeleton::Step]) -> bool {
         let candidate = skeleton::realise(
             self.task,
             prefix,
@@ -216,7 +227,7 @@ pub fn optimize_until(
         plan: plan.clone(),
         raw,
         optimized: raw,
-        accepted: [0; 3],
+        accepted: [0; 4],
         candidates: 0,
         cut_short: false,
         time,
@@ -240,19 +251,21 @@ pub fn optimize_until(
         candidates: 0,
         stats: SubStats::default(),
     };
-    let mut accepted = [0usize; 3];
+    let mut accepted = [0usize; 4];
     for _ in 0..cfg.rounds {
         let removed = passes::remove(&mut opt);
         let merged = passes::merge(&mut opt) + passes::split(&mut opt);
+        let placed = passes::place(&mut opt);
         accepted[0] += removed;
         accepted[1] += merged;
-        if removed + merged == 0 || opt.late() {
+        accepted[2] += placed;
+        if removed + merged + placed == 0 || opt.late() {
             break;
         }
     }
     // One sweep suffices: a carry's grasp is chosen after the one before it has settled where
     // the agent stands.
-    accepted[2] = passes::regrasp(&mut opt);
+    accepted[3] = passes::regrasp(&mut opt);
     Optimized {
         cut_short: opt.late(),
         plan: opt.plan,

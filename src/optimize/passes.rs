@@ -289,3 +289,137 @@ pub(super) fn regrasp(opt: &mut Optimizer<'_>) -> usize {
     }
     accepted
 }
+
+/// Spacing, meters, of the points of an object's trail (see [`trail`]).
+const TRAIL_SPACING: f64 = 0.05;
+
+/// The object's positions along carry `k`, in path order, at most [`TRAIL_SPACING`] apart (the
+/// start excluded).
+fn trail(r: &Realised, k: usize) -> Vec<Vec2> {
+    let mut out = Vec::new();
+    if let Some(s) = r.steps.get(k) {
+        for w in s.carry.windows(2) {
+            let n = ((w[1] - w[0]).length() / TRAIL_SPACING).ceil().max(1.0) as usize;
+            out.extend(
+                (1..=n).map(|k| w[0] + (w[1] - w[0]) * (k as f64 / n as f64) + s.grasp.offset),
+            );
+        }
+    }
+    out
+}
+
+/// Places a place pass tries per carry at most: points the object passes on the carry, spread
+/// evenly along it.
+const PLACE_TRIES: usize = 8;
+/// Grasps a place pass plans per carry it re-plans, those with the shortest straight-line bound
+/// first.
+const PLACE_GRASPS: usize = 2;
+
+/// Cuts carries short: for every carry whose object is carried again later, the object is put
+/// down at a point it passes on the way instead, and the carry after it is planned again, each
+/// with the grasps whose straight-line bounds from where the agent stands are shortest; the rest
+/// of the plan is realised again with the grasps it has. Where the agent stands after a carry
+/// decides how far it walks to the next one, so a carry that ends earlier can shorten the whole
+/// plan; the result is offered as a whole.
+pub(super) fn place(opt: &mut Optimizer<'_>) -> usize {
+    let mut accepted = 0;
+    let mut k = 0;
+    while k < opt.best.steps.len() && !opt.late() {
+        let o = opt.best.steps[k].grasp.object;
+        let again = opt.best.steps[k + 1..].iter().any(|s| s.grasp.object == o);
+        if again && place_run(opt, k) {
+            accepted += 1;
+        }
+        k += 1;
+    }
+    accepted
+}
+
+/// Carries of `object` from `state` to `place`, at most [`PLACE_GRASPS`] of them, by the
+/// grasps with the shortest straight-line bound (walk to the pick, carry) that plan.
+fn shortest_carries(
+    opt: &mut Optimizer<'_>,
+    state: &crate::state::State,
+    object: usize,
+    place: Place,
+) -> Vec<(crate::subproblem::PickPlace, crate::state::State)> {
+    let (mut found, stats) = keyframes::keyframes(
+        opt.task.world(),
+        state,
+        object,
+        place,
+        opt.cfg.regrasp_attempts,
+        &opt.stop,
+        &mut opt.rng,
+    );
+    opt.stats.keyframes.attempts += stats.attempts;
+    opt.stats.keyframes.feasible += stats.feasible;
+    let agent = state.agent;
+    let bound = |f: &keyframes::Keyframes| (f.pick - agent).length() + (f.place - f.pick).length();
+    found.sort_by(|a, b| bound(a).total_cmp(&bound(b)));
+    let mut out = Vec::new();
+    for f in found {
+        if out.len() == PLACE_GRASPS || opt.late() {
+            break;
+        }
+        if let Some(done) = with_grasp(
+            opt.task,
+            state,
+            object,
+            f.object_at,
+            f.grasp.offset,
+            &opt.cfg.sub,
+            &opt.stop,
+            &mut opt.rng,
+            &mut opt.stats,
+        ) {
+            out.push(done);
+        }
+    }
+    out
+}
+
+/// [`place`] for carry `k`; whether a shorter plan was taken.
+fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
+    let o = opt.best.steps[k].grasp.object;
+    let mut trail = trail(&opt.best, k);
+    trail.pop();
+    if trail.is_empty() {
+        return false;
+    }
+    let n = trail.len();
+    let tries = PLACE_TRIES.min(n);
+    let mut skeleton = opt.best.skeleton();
+    // The goal object's last carry may end anywhere in the goal region.
+    if let Some(last) = skeleton.last_mut()
+        && last.object == opt.task.goal_object()
+    {
+        last.place = Place::InRegion(*opt.task.goal());
+    }
+    let next = skeleton[k + 1];
+    let state = opt.best.states[k].clone();
+    // Denser near the carry's start: a carry cut short by a few centimetres often leaves the
+    // agent the room it needs.
+    let mut tried = Vec::new();
+    for t in 0..tries {
+        let i = (n * t * t) / (tries * tries);
+        if tried.contains(&i) {
+            continue;
+        }
+        tried.push(i);
+        for (pp, after) in shortest_carries(opt, &state, o, Place::At(trail[i])) {
+            for (pp2, after2) in shortest_carries(opt, &after, next.object, next.place) {
+                if opt.late() {
+                    return false;
+                }
+                let mut prefix = opt.best.prefix(k);
+                prefix.steps.extend([pp.clone(), pp2]);
+                prefix.states.extend([after.clone(), after2]);
+                if opt.try_after_from(prefix, &skeleton[k + 2..]) {
+                    return true;
+                }
+            }
+        }
+    }
+    false
+}
