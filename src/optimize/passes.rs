@@ -156,15 +156,14 @@ fn split_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
     false
 }
 
-/// Keyframes of moving `object` from `state` to `place`, distinct by grasp and place.
-fn distinct_keyframes(
+/// The keyframe program's feasible keyframes for moving `object` from `state` to `place`, from
+/// [`super::OptimizeConfig::regrasp_attempts`] initialisations (counted in the stats).
+fn keyframes_for(
     opt: &mut Optimizer<'_>,
-    k: usize,
+    state: &crate::state::State,
+    object: usize,
     place: Place,
-    into: &mut Vec<keyframes::Keyframes>,
-) {
-    let state = &opt.best.states[k];
-    let object = opt.best.steps[k].grasp.object;
+) -> Vec<keyframes::Keyframes> {
     let (found, ks) = keyframes::keyframes(
         opt.task.world(),
         state,
@@ -176,7 +175,19 @@ fn distinct_keyframes(
     );
     opt.stats.keyframes.attempts += ks.attempts;
     opt.stats.keyframes.feasible += ks.feasible;
-    for f in found {
+    found
+}
+
+/// Keyframes of moving `object` from `state` to `place`, distinct by grasp and place.
+fn distinct_keyframes(
+    opt: &mut Optimizer<'_>,
+    k: usize,
+    place: Place,
+    into: &mut Vec<keyframes::Keyframes>,
+) {
+    let state = opt.best.states[k].clone();
+    let object = opt.best.steps[k].grasp.object;
+    for f in keyframes_for(opt, &state, object, place) {
         if into.iter().all(|d| {
             (d.grasp.offset - f.grasp.offset).length() > 0.01
                 || (d.object_at - f.object_at).length() > 0.01
@@ -343,17 +354,7 @@ fn shortest_carries(
     object: usize,
     place: Place,
 ) -> Vec<(crate::subproblem::PickPlace, crate::state::State)> {
-    let (mut found, stats) = keyframes::keyframes(
-        opt.task.world(),
-        state,
-        object,
-        place,
-        opt.cfg.regrasp_attempts,
-        &opt.stop,
-        &mut opt.rng,
-    );
-    opt.stats.keyframes.attempts += stats.attempts;
-    opt.stats.keyframes.feasible += stats.feasible;
+    let mut found = keyframes_for(opt, state, object, place);
     let agent = state.agent;
     let bound = |f: &keyframes::Keyframes| (f.pick - agent).length() + (f.place - f.pick).length();
     found.sort_by(|a, b| bound(a).total_cmp(&bound(b)));
