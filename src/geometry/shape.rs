@@ -130,6 +130,29 @@ impl Convex {
         core + self.radius
     }
 
+    /// Half extents of the smallest axis-aligned box around the local origin that contains the
+    /// shape as placed in the world (rotation included), meters.
+    pub fn aabb_half_extents(&self) -> Vec2 {
+        let (c, s) = (self.rot.x.abs(), self.rot.y.abs());
+        let core = match &self.core {
+            Core::Point => Vec2::ZERO,
+            Core::Segment(seg) => {
+                let r = |v: Vec2| {
+                    Vec2::new(
+                        (self.rot.x * v.x - self.rot.y * v.y).abs(),
+                        (self.rot.y * v.x + self.rot.x * v.y).abs(),
+                    )
+                };
+                r(seg.a).max(r(seg.b))
+            }
+            Core::Cuboid(b) => {
+                let h = b.half_extents;
+                Vec2::new(c * h.x + s * h.y, s * h.x + c * h.y)
+            }
+        };
+        core + Vec2::splat(self.radius)
+    }
+
     fn pose(&self, at: Vec2) -> Pose {
         Pose::new(at, self.angle)
     }

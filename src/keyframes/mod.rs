@@ -14,7 +14,7 @@ mod window;
 
 pub use window::{WINDOW_SPACING, window_places};
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{Matrix4, Vector4};
 use rand::Rng;
 
 use crate::geometry::{Convex, Grasp, Mover, Vec2, World};
@@ -133,11 +133,12 @@ impl<'a> Problem<'a> {
         self.world.object_shape(self.object)
     }
 
-    /// Residuals at (p, z).
-    fn rows(&self, p: Vec2, z: Vec2) -> Vec<Row> {
+    /// Residuals at (p, z), into `rows` (cleared first). Their `dz` is zero when the place is
+    /// a point.
+    fn rows(&self, p: Vec2, z: Vec2, rows: &mut Vec<Row>) {
         let w = self.world;
         let c = self.state.objects[self.object];
-        let mut rows = Vec::new();
+        rows.clear();
         // Touch: equality.
         let t = w.touch_distance(p, self.object, c);
         rows.push(Row {
@@ -236,51 +237,46 @@ impl<'a> Problem<'a> {
                 dz: -d.normalize_or_zero(),
             });
         }
-        rows
     }
 
-    /// Gauss-Newton with Levenberg damping from (p, z).
+    /// Gauss-Newton with Levenberg damping from (p, z): each iteration solves the damped normal
+    /// equations (4 x 4; the `z` block is the damping alone when the place is a point, so `z`
+    /// stays) and evaluates the residuals once, at the trial point, which become the next
+    /// iteration's when the step is taken.
     fn solve(&self, mut p: Vec2, mut z: Vec2) -> (Vec2, Vec2) {
-        let z_free = !matches!(self.place, Place::At(_));
-        let n = if z_free { 4 } else { 2 };
+        let cost = |rows: &[Row]| rows.iter().map(|r| r.value * r.value).sum::<f64>();
         let mut lambda = 1e-3;
+        let (mut rows, mut trial) = (Vec::new(), Vec::new());
+        self.rows(p, z, &mut rows);
+        let mut current = cost(&rows);
         for _ in 0..ITERATIONS {
-            let rows = self.rows(p, z);
-            let cost: f64 = rows.iter().map(|r| r.value * r.value).sum();
-            if cost < 1e-14 {
+            if current < 1e-14 {
                 break;
             }
-            let mut j = DMatrix::<f64>::zeros(rows.len(), n);
-            let mut r = DVector::<f64>::zeros(rows.len());
-            for (i, row) in rows.iter().enumerate() {
-                r[i] = row.value;
-                j[(i, 0)] = row.dp.x;
-                j[(i, 1)] = row.dp.y;
-                if z_free {
-                    j[(i, 2)] = row.dz.x;
-                    j[(i, 3)] = row.dz.y;
-                }
+            let mut a = Matrix4::<f64>::zeros();
+            let mut g = Vector4::<f64>::zeros();
+            for row in &rows {
+                let j = Vector4::new(row.dp.x, row.dp.y, row.dz.x, row.dz.y);
+                a += j * j.transpose();
+                g += j * row.value;
             }
-            let jt = j.transpose();
-            let mut a = &jt * &j;
-            for k in 0..n {
+            for k in 0..4 {
                 a[(k, k)] += lambda;
             }
-            let Some(step) = a.lu().solve(&(-(&jt * &r))) else {
+            let Some(step) = a.lu().solve(&(-g)) else {
                 break;
             };
             let (np, nz) = (
                 p + Vec2::new(step[0], step[1]),
-                if z_free {
-                    z + Vec2::new(step[2], step[3])
-                } else {
-                    z
-                },
+                z + Vec2::new(step[2], step[3]),
             );
-            let new_cost: f64 = self.rows(np, nz).iter().map(|r| r.value * r.value).sum();
-            if new_cost < cost {
+            self.rows(np, nz, &mut trial);
+            let new_cost = cost(&trial);
+            if new_cost < current {
                 p = np;
                 z = nz;
+                current = new_cost;
+                std::mem::swap(&mut rows, &mut trial);
                 lambda = (lambda * 0.3).max(1e-9);
             } else {
                 lambda *= 10.0;

@@ -3,7 +3,7 @@
 //! A polygon here may degenerate to a segment (two vertices) or a point (one). Distances are
 //! computed in closed form, so a passage exactly as wide as the moving shape stays open.
 
-use crate::geometry::Vec2;
+use crate::geometry::{Vec2, point_segment_distance, point_segment_distance_sq};
 
 /// A convex polygon with counter-clockwise vertices (1, 2 or at least 3 of them), in world
 /// coordinates.
@@ -12,22 +12,13 @@ pub struct Polygon {
     vertices: Vec<Vec2>,
     /// Axis-aligned bounds: (min, max).
     bounds: (Vec2, Vec2),
+    /// A bounding circle: every vertex is within `reach` meters of `center`.
+    center: Vec2,
+    reach: f64,
 }
 
 fn cross(o: Vec2, a: Vec2, b: Vec2) -> f64 {
     (a - o).perp_dot(b - o)
-}
-
-/// Distance from `p` to the segment `a`-`b`.
-pub fn point_segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
-    let ab = b - a;
-    let len2 = ab.length_squared();
-    let t = if len2 > 0.0 {
-        ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a + ab * t - p).length()
 }
 
 /// Whether segments `a`-`b` and `c`-`d` intersect (touching counts).
@@ -89,9 +80,16 @@ impl Polygon {
             lo = lo.min(*v);
             hi = hi.max(*v);
         }
+        let center = (lo + hi) / 2.0;
+        let reach = vertices
+            .iter()
+            .map(|v| (*v - center).length())
+            .fold(0.0, f64::max);
         Self {
             vertices,
             bounds: (lo, hi),
+            center,
+            reach,
         }
     }
 
@@ -230,6 +228,32 @@ impl Polygon {
         -best.max(0.0)
     }
 
+    /// Whether the segment `a`-`b` keeps at least `t` meters (`t > 0`) from the polygon, i.e.
+    /// [`Polygon::segment_distance`] `>= t`; decided by the bounding circle where it can, else
+    /// feature by feature on squared distances, stopping at the first one nearer than `t`.
+    pub fn segment_keeps(&self, a: Vec2, b: Vec2, t: f64) -> bool {
+        let far = self.reach + t;
+        if point_segment_distance_sq(self.center, a, b) >= far * far {
+            return true;
+        }
+        if self.contains(a) {
+            return false;
+        }
+        let t2 = t * t;
+        for (u, v) in self.edges() {
+            if point_segment_distance_sq(u, a, b) < t2
+                || point_segment_distance_sq(v, a, b) < t2
+                || point_segment_distance_sq(a, u, v) < t2
+                || point_segment_distance_sq(b, u, v) < t2
+                || segments_intersect(a, b, u, v)
+            {
+                return false;
+            }
+        }
+        // One vertex has no edges.
+        self.vertices.len() != 1 || point_segment_distance_sq(self.vertices[0], a, b) >= t2
+    }
+
     /// Distance from the segment `a`-`b` to the polygon: 0 when they meet.
     pub fn segment_distance(&self, a: Vec2, b: Vec2) -> f64 {
         if self.contains(a) || self.contains(b) {
@@ -295,6 +319,42 @@ mod tests {
         let d = Vec2::new(1.0, -1.0);
         let c = Vec2::new(1.0, 1.0) + n;
         assert!((sq.segment_distance(c - d, c + d) - 0.1).abs() < 1e-12);
+    }
+
+    /// The early-exit test agrees with the distance, including near the threshold.
+    #[test]
+    fn segment_keeps_agrees_with_the_distance() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+        let mut v =
+            |r: std::ops::Range<f64>| Vec2::new(rng.random_range(r.clone()), rng.random_range(r));
+        let polys = [
+            Polygon::hull(&[
+                v(-1.0..1.0),
+                v(-1.0..1.0),
+                v(-1.0..1.0),
+                v(-1.0..1.0),
+                v(-1.0..1.0),
+            ]),
+            Polygon::hull(&[v(-1.0..1.0), v(-1.0..1.0)]),
+            Polygon::hull(&[v(-1.0..1.0)]),
+        ];
+        let (mut kept, mut not) = (0, 0);
+        for poly in &polys {
+            for _ in 0..3000 {
+                let (a, b) = (v(-2.5..2.5), v(-2.5..2.5));
+                let d = poly.segment_distance(a, b);
+                for t in [0.05, 0.3, d * (1.0 + 1e-9), d * (1.0 - 1e-9)] {
+                    if t <= 0.0 {
+                        continue;
+                    }
+                    let keeps = poly.segment_keeps(a, b, t);
+                    assert_eq!(keeps, d >= t, "{a} {b} {t} {d}");
+                    if keeps { kept += 1 } else { not += 1 }
+                }
+            }
+        }
+        assert!(kept > 1000 && not > 1000, "{kept} {not}");
     }
 
     #[test]

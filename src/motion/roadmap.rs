@@ -66,12 +66,20 @@ impl Rounded {
         self.core.signed_distance(p) - self.radius
     }
 
-    fn segment_clearance(&self, a: Vec2, b: Vec2) -> f64 {
+    /// Whether the segment `a`-`b` has clearance at least `-slack` (meters): its signed distance
+    /// to the core minus the radius; by the cheaper distance test where that threshold is
+    /// positive.
+    fn segment_clear(&self, a: Vec2, b: Vec2, slack: f64) -> bool {
         let (lo, hi) = (a.min(b), a.max(b));
         if hi.x < self.lo.x || hi.y < self.lo.y || lo.x > self.hi.x || lo.y > self.hi.y {
-            return f64::INFINITY;
+            return true;
         }
-        self.core.segment_signed_distance(a, b) - self.radius
+        let t = self.radius - slack;
+        if t > 0.0 {
+            self.core.segment_keeps(a, b, t)
+        } else {
+            self.core.segment_signed_distance(a, b) >= t
+        }
     }
 }
 
@@ -245,10 +253,7 @@ impl Roadmap {
     pub fn segment_free(&self, a: Vec2, b: Vec2, slack: f64) -> bool {
         self.within_limits(a)
             && self.within_limits(b)
-            && self
-                .obstacles
-                .iter()
-                .all(|o| o.segment_clearance(a, b) >= -slack)
+            && self.obstacles.iter().all(|o| o.segment_clear(a, b, slack))
     }
 
     /// Whether the chords of an arc (see [`Circle::arc_points`]) from `start` are free.
