@@ -43,6 +43,9 @@ pub struct Convex {
     rot: Vec2,
     /// Inflation radius, meters.
     radius: f64,
+    /// [`Convex::bounding_radius`] and [`Convex::aabb_half_extents`], computed once.
+    bounding: f64,
+    half: Vec2,
 }
 
 /// The signed distance between two shapes and the direction that separates them.
@@ -58,12 +61,7 @@ pub struct SignedDistance {
 impl Convex {
     /// A disk of the given radius.
     pub fn disk(radius: f64) -> Self {
-        Self {
-            core: Core::Point,
-            angle: 0.0,
-            rot: Vec2::X,
-            radius,
-        }
+        Self::bounded(Core::Point, 0.0, radius)
     }
 
     /// The shape of a rounded box, centered on the local origin.
@@ -76,23 +74,34 @@ impl Convex {
             (false, true) => Core::Segment(Segment::new(Vec2::new(0.0, -hy), Vec2::new(0.0, hy))),
             (true, true) => Core::Cuboid(Cuboid::new(Vec2::new(hx, hy))),
         };
-        Self {
-            core,
-            angle: b.angle,
-            rot: Vec2::new(b.angle.cos(), b.angle.sin()),
-            radius: b.radius,
-        }
+        Self::bounded(core, b.angle, b.radius)
     }
 
     /// A segment between two points given relative to the local origin (a thin ray for line of
     /// sight).
     pub fn segment(a: Vec2, b: Vec2) -> Self {
-        Self {
-            core: Core::Segment(Segment::new(a, b)),
-            angle: 0.0,
-            rot: Vec2::X,
-            radius: 0.0,
-        }
+        Self::bounded(Core::Segment(Segment::new(a, b)), 0.0, 0.0)
+    }
+
+    /// The shape of `core` rotated by `angle` radians and inflated by `radius` meters, with its
+    /// bounds.
+    fn bounded(core: Core, angle: f64, radius: f64) -> Self {
+        let rot = if angle == 0.0 {
+            Vec2::X
+        } else {
+            Vec2::new(angle.cos(), angle.sin())
+        };
+        let mut shape = Self {
+            core,
+            angle,
+            rot,
+            radius,
+            bounding: 0.0,
+            half: Vec2::ZERO,
+        };
+        shape.bounding = shape.compute_bounding_radius();
+        shape.half = shape.compute_aabb_half_extents();
+        shape
     }
 
     /// The inflation radius, meters.
@@ -122,6 +131,10 @@ impl Convex {
 
     /// Radius of the smallest disk around the local origin that contains the shape.
     pub fn bounding_radius(&self) -> f64 {
+        self.bounding
+    }
+
+    fn compute_bounding_radius(&self) -> f64 {
         let core = match &self.core {
             Core::Point => 0.0,
             Core::Segment(s) => s.a.length().max(s.b.length()),
@@ -133,6 +146,10 @@ impl Convex {
     /// Half extents of the smallest axis-aligned box around the local origin that contains the
     /// shape as placed in the world (rotation included), meters.
     pub fn aabb_half_extents(&self) -> Vec2 {
+        self.half
+    }
+
+    fn compute_aabb_half_extents(&self) -> Vec2 {
         let (c, s) = (self.rot.x.abs(), self.rot.y.abs());
         let core = match &self.core {
             Core::Point => Vec2::ZERO,
@@ -153,6 +170,16 @@ impl Convex {
         core + Vec2::splat(self.radius)
     }
 
+    /// A lower bound on the signed distance between `self` at `at` and `other` at `other_at`
+    /// (meters), from bounding disks and, when they are apart, axis-aligned bounding boxes; no
+    /// distance query. The signed distance is at least this.
+    pub fn distance_lower_bound(&self, at: Vec2, other: &Convex, other_at: Vec2) -> f64 {
+        let disks = (at - other_at).length() - self.bounding_radius() - other.bounding_radius();
+        let gap = (at - other_at).abs() - self.aabb_half_extents() - other.aabb_half_extents();
+        let boxes = gap.x.max(gap.y);
+        if boxes > 0.0 { disks.max(boxes) } else { disks }
+    }
+
     fn pose(&self, at: Vec2) -> Pose {
         Pose::new(at, self.angle)
     }
@@ -168,8 +195,13 @@ impl Convex {
     /// Signed distance from point `p` to this shape placed at `at`, with the outward normal at
     /// the nearest boundary point.
     pub fn point_distance(&self, at: Vec2, p: Vec2) -> SignedDistance {
+        self.point_distance_inflated(at, p, self.radius)
+    }
+
+    /// [`Convex::point_distance`] with the core inflated by `radius` instead of the shape's own.
+    fn point_distance_inflated(&self, at: Vec2, p: Vec2, radius: f64) -> SignedDistance {
         if let Core::Cuboid(c) = &self.core {
-            return self.box_point_distance(c.half_extents, at, p);
+            return self.box_point_distance(c.half_extents, at, p, radius);
         }
         let (core, normal) = match self.core_shape() {
             None => signed_from_delta(p - at, 0.0),
@@ -192,7 +224,7 @@ impl Convex {
             }
         };
         SignedDistance {
-            distance: core - self.radius,
+            distance: core - radius,
             normal,
         }
     }
@@ -200,7 +232,7 @@ impl Convex {
     /// [`Convex::point_distance`] for a box core of half extents `h`, in closed form: in the
     /// box's frame, outside the distance to the nearest boundary point, inside minus the
     /// distance to the nearest side (the normal along that side's axis, x on a tie).
-    fn box_point_distance(&self, h: Vec2, at: Vec2, p: Vec2) -> SignedDistance {
+    fn box_point_distance(&self, h: Vec2, at: Vec2, p: Vec2, radius: f64) -> SignedDistance {
         let (sin, cos) = (self.rot.y, self.rot.x);
         let d = p - at;
         let local = Vec2::new(cos * d.x + sin * d.y, -sin * d.x + cos * d.y);
@@ -219,7 +251,7 @@ impl Convex {
             (q.y, Vec2::new(0.0, sign.y))
         };
         SignedDistance {
-            distance: core - self.radius,
+            distance: core - radius,
             normal: Vec2::new(cos * n.x - sin * n.y, sin * n.x + cos * n.y),
         }
     }
@@ -235,9 +267,9 @@ impl Convex {
                     normal: n,
                 }
             }
-            (None, Some(_)) => other.core_only().point_distance(b_at, a_at),
+            (None, Some(_)) => other.point_distance_inflated(b_at, a_at, 0.0),
             (Some(_), None) => {
-                let sd = self.core_only().point_distance(a_at, b_at);
+                let sd = self.point_distance_inflated(a_at, b_at, 0.0);
                 SignedDistance {
                     distance: sd.distance,
                     normal: -sd.normal,
@@ -265,15 +297,6 @@ impl Convex {
         SignedDistance {
             distance: core.distance - inflate,
             normal: core.normal,
-        }
-    }
-
-    fn core_only(&self) -> Convex {
-        Convex {
-            core: self.core.clone(),
-            angle: self.angle,
-            rot: self.rot,
-            radius: 0.0,
         }
     }
 

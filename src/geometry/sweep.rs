@@ -227,6 +227,23 @@ mod tests {
         })
     }
 
+    /// The bounds-only lower bound never exceeds the signed distance, and is often positive.
+    #[test]
+    fn distance_lower_bound_is_a_lower_bound() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+        let mut positive = 0;
+        for _ in 0..20000 {
+            let (a, b) = (random_shape(&mut rng), random_shape(&mut rng));
+            let pa = Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+            let pb = Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+            let lb = a.distance_lower_bound(pa, &b, pb);
+            let d = a.distance(pa, &b, pb).distance;
+            assert!(lb <= d + 1e-12, "{lb} > {d}");
+            positive += usize::from(lb > 0.0);
+        }
+        assert!(positive > 5000, "{positive}");
+    }
+
     /// A tangent certificate is never wrong: wherever it says clear, the exact search finds no
     /// point below the floor. Sweeps are aimed to graze, so both answers occur.
     #[test]

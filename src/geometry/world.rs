@@ -172,14 +172,25 @@ impl World {
         if !self.within_limits(p) {
             return Some(Obstacle::Limits);
         }
+        self.penetration_beyond(objects, mover, p, COLLISION_TOLERANCE)
+    }
+
+    /// The first obstacle the mover penetrates by more than `depth` meters (`>= 0`) with the
+    /// agent at `p`, limits not included; `None` when there is none.
+    pub fn penetration_beyond(
+        &self,
+        objects: &[Vec2],
+        mover: Mover,
+        p: Vec2,
+        depth: f64,
+    ) -> Option<Obstacle> {
         for (part, at, _) in self.parts(mover, p) {
-            let reach = part.bounding_radius();
             for (obstacle, shape, c) in self.obstacles(objects, mover) {
-                // Cheap reject: the bounding disks are apart.
-                if (at - c).length() > reach + shape.bounding_radius() {
+                // Cheap reject: the bounds are apart.
+                if part.distance_lower_bound(at, shape, c) >= -depth {
                     continue;
                 }
-                if part.distance(at, shape, c).distance < -COLLISION_TOLERANCE {
+                if part.distance(at, shape, c).distance < -depth {
                     return Some(obstacle);
                 }
             }
@@ -227,7 +238,10 @@ impl World {
                 offset: Vec2::ZERO,
             }),
         )
-        .find(|(_, shape, c)| me.distance(at, shape, *c).distance < -COLLISION_TOLERANCE)
+        .find(|(_, shape, c)| {
+            me.distance_lower_bound(at, shape, *c) < -COLLISION_TOLERANCE
+                && me.distance(at, shape, *c).distance < -COLLISION_TOLERANCE
+        })
         .map(|(o, _, _)| o)
     }
 }

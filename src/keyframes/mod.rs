@@ -149,10 +149,9 @@ impl<'a> Problem<'a> {
         let agent = w.agent_shape();
         // Agent clearance at the pick, with the object where it lies (it is excluded here: the
         // touch row handles it).
-        // Bounding disks apart by more than the aim cannot give an active row.
-        let near = |a: &Convex, pa: Vec2, b: &Convex, pb: Vec2| {
-            (pa - pb).length() < a.bounding_radius() + b.bounding_radius() + AIM
-        };
+        // Bounds apart by more than the aim cannot give an active row.
+        let near =
+            |a: &Convex, pa: Vec2, b: &Convex, pb: Vec2| a.distance_lower_bound(pa, b, pb) < AIM;
         for &(shape, at) in &self.pick_near {
             if !near(agent, p, shape, at) {
                 continue;
@@ -316,8 +315,8 @@ impl<'a> Problem<'a> {
             if !w.within_limits(at) {
                 return None;
             }
-            if w.clearance(&self.state.objects, Mover::Carry(grasp), at)
-                .is_some_and(|c| c.sd.distance < -STRICT)
+            if w.penetration_beyond(&self.state.objects, Mover::Carry(grasp), at, STRICT)
+                .is_some()
             {
                 return None;
             }

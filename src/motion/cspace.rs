@@ -63,8 +63,10 @@ pub struct CSpace {
     obstacles: Vec<CObstacle>,
     limits: [f64; 4],
     /// Broad phase: a dense grid of buckets from `grid_lo`, each listing the C-obstacles whose
-    /// inflated bounds, grown by [`REACH`], touch it.
-    buckets: Vec<Vec<u32>>,
+    /// inflated bounds, grown by [`REACH`], touch it; bucket `k` is
+    /// `members[starts[k]..starts[k + 1]]`.
+    starts: Vec<u32>,
+    members: Vec<u32>,
     grid_lo: Vec2,
     grid_w: i64,
     grid_h: i64,
@@ -109,27 +111,53 @@ impl CSpace {
         }
         let grid_w = (((hi.x - lo.x) / BUCKET).floor() as i64 + 1).clamp(1, 4096);
         let grid_h = (((hi.y - lo.y) / BUCKET).floor() as i64 + 1).clamp(1, 4096);
-        let mut buckets = vec![Vec::new(); (grid_w * grid_h) as usize];
         let cell = |p: Vec2| {
             (
                 ((p.x - lo.x) / BUCKET).floor() as i64,
                 ((p.y - lo.y) / BUCKET).floor() as i64,
             )
         };
-        for (i, o) in obstacles.iter().enumerate() {
-            let (a, b) = o.core.bounds();
-            let grow = Vec2::splat(o.radius + REACH);
-            let (c0, c1) = (cell(a - grow), cell(b + grow));
-            for x in c0.0.max(0)..=c1.0.min(grid_w - 1) {
-                for y in c0.1.max(0)..=c1.1.min(grid_h - 1) {
-                    buckets[(y * grid_w + x) as usize].push(i as u32);
+        // Each obstacle's range of buckets; counted, then filled in place.
+        let ranges: Vec<_> = obstacles
+            .iter()
+            .map(|o| {
+                let (a, b) = o.core.bounds();
+                let grow = Vec2::splat(o.radius + REACH);
+                let (c0, c1) = (cell(a - grow), cell(b + grow));
+                (
+                    c0.0.max(0)..=c1.0.min(grid_w - 1),
+                    c0.1.max(0)..=c1.1.min(grid_h - 1),
+                )
+            })
+            .collect();
+        let cells = (grid_w * grid_h) as usize;
+        let mut starts = vec![0u32; cells + 1];
+        for (xs, ys) in &ranges {
+            for x in xs.clone() {
+                for y in ys.clone() {
+                    starts[(y * grid_w + x) as usize + 1] += 1;
+                }
+            }
+        }
+        for k in 0..cells {
+            starts[k + 1] += starts[k];
+        }
+        let mut fill = starts.clone();
+        let mut members = vec![0u32; starts[cells] as usize];
+        for (i, (xs, ys)) in ranges.iter().enumerate() {
+            for x in xs.clone() {
+                for y in ys.clone() {
+                    let k = (y * grid_w + x) as usize;
+                    members[fill[k] as usize] = i as u32;
+                    fill[k] += 1;
                 }
             }
         }
         Self {
             obstacles,
             limits,
-            buckets,
+            starts,
+            members,
             grid_lo: lo,
             grid_w,
             grid_h,
@@ -159,7 +187,8 @@ impl CSpace {
         if x < 0 || y < 0 || x >= self.grid_w || y >= self.grid_h {
             return &[];
         }
-        &self.buckets[(y * self.grid_w + x) as usize]
+        let k = (y * self.grid_w + x) as usize;
+        &self.members[self.starts[k] as usize..self.starts[k + 1] as usize]
     }
 
     /// Clearance of position `p`: the signed distance of the mover to the nearest obstacle, capped

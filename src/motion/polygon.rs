@@ -236,8 +236,8 @@ impl Polygon {
         if point_segment_distance_sq(self.center, a, b) >= far * far {
             return true;
         }
-        if self.contains(a) {
-            return false;
+        if self.vertices.len() >= 3 {
+            return self.segment_keeps_polygon(a, b, t);
         }
         let t2 = t * t;
         for (u, v) in self.edges() {
@@ -252,6 +252,50 @@ impl Polygon {
         }
         // One vertex has no edges.
         self.vertices.len() != 1 || point_segment_distance_sq(self.vertices[0], a, b) >= t2
+    }
+
+    /// [`Polygon::segment_keeps`] for three or more vertices. The separating-axis test on the
+    /// edge normals and the segment's normal decides whether they meet; apart, their distance is
+    /// that of a vertex to the segment or of an end to an edge whose line it is outside of.
+    fn segment_keeps_polygon(&self, a: Vec2, b: Vec2, t: f64) -> bool {
+        let mut separated = false;
+        for (u, v) in self.edges() {
+            let e = v - u;
+            let len = e.length();
+            // Signed distances times `len`, negative outside (vertices are counter-clockwise).
+            let (ha, hb) = (e.perp_dot(a - u), e.perp_dot(b - u));
+            // Both ends at least `t` beyond the edge's line: the whole segment is.
+            if ha <= -t * len && hb <= -t * len {
+                return true;
+            }
+            separated |= ha < 0.0 && hb < 0.0;
+        }
+        if !separated {
+            let d = b - a;
+            let (mut left, mut right) = (false, false);
+            for &v in &self.vertices {
+                let c = d.perp_dot(v - a);
+                left |= c >= 0.0;
+                right |= c <= 0.0;
+            }
+            if left && right {
+                return false;
+            }
+        }
+        let t2 = t * t;
+        if self
+            .vertices
+            .iter()
+            .any(|&v| point_segment_distance_sq(v, a, b) < t2)
+        {
+            return false;
+        }
+        !self.edges().any(|(u, v)| {
+            let e = v - u;
+            [a, b]
+                .into_iter()
+                .any(|p| e.perp_dot(p - u) < 0.0 && point_segment_distance_sq(p, u, v) < t2)
+        })
     }
 
     /// Distance from the segment `a`-`b` to the polygon: 0 when they meet.
@@ -328,17 +372,11 @@ mod tests {
         let mut rng = rand::rngs::StdRng::seed_from_u64(3);
         let mut v =
             |r: std::ops::Range<f64>| Vec2::new(rng.random_range(r.clone()), rng.random_range(r));
-        let polys = [
-            Polygon::hull(&[
-                v(-1.0..1.0),
-                v(-1.0..1.0),
-                v(-1.0..1.0),
-                v(-1.0..1.0),
-                v(-1.0..1.0),
-            ]),
-            Polygon::hull(&[v(-1.0..1.0), v(-1.0..1.0)]),
-            Polygon::hull(&[v(-1.0..1.0)]),
-        ];
+        let mut polys: Vec<Polygon> = (0..8)
+            .map(|_| Polygon::hull(&[v(-1.0..1.0), v(-1.0..1.0), v(-1.0..1.0), v(-1.0..1.0)]))
+            .collect();
+        polys.push(Polygon::hull(&[v(-1.0..1.0), v(-1.0..1.0)]));
+        polys.push(Polygon::hull(&[v(-1.0..1.0)]));
         let (mut kept, mut not) = (0, 0);
         for poly in &polys {
             for _ in 0..3000 {
