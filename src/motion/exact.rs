@@ -174,8 +174,9 @@ pub fn exact_path_in(
         }
         let p = reached[e.parent as usize];
         if e.sweep > 0.0 {
-            let pts = q.circle(p.circle).arc_points(p.side, p.normal, e.sweep);
-            if !map.chords_free(p.arrive, &pts) {
+            let c = q.circle(p.circle);
+            let pts = c.arc_points(p.side, p.normal, e.sweep);
+            if !map.chords_free(&c, p.arrive, &pts) {
                 continue;
             }
         }
@@ -242,25 +243,25 @@ impl Query<'_> {
                 let Some((leave, arrive, rt)) = tangent(&a, r.side, &b, sb) else {
                     continue;
                 };
+                // The cheap tests first: both cones, then whether it was expanded; the turn on
+                // `a` (an arc tangent) last.
                 let out = rt * r.side;
-                let sweep = if r.circle == START {
-                    0.0
-                } else if !a.supports(out) {
-                    continue;
-                } else {
-                    match a.sweep(r.side, r.normal, out) {
-                        Some(s) => s,
-                        None => continue,
-                    }
-                };
                 let normal = rt * sb;
-                if !b.supports(normal) {
+                if (r.circle != START && !a.supports(out)) || !b.supports(normal) {
                     continue;
                 }
                 let kk = key(r.circle, r.side, k, sb);
                 if closed.contains(&kk) {
                     continue;
                 }
+                let sweep = if r.circle == START {
+                    0.0
+                } else {
+                    match a.sweep(r.side, r.normal, out) {
+                        Some(s) => s,
+                        None => continue,
+                    }
+                };
                 let g = r.g + a.radius * sweep + (arrive - leave).length();
                 open.push(Entry {
                     f: g + (self.goal - arrive).length(),

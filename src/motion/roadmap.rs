@@ -94,7 +94,12 @@ pub struct Circle {
     /// The cone's end and bisector, unit vectors.
     cone_end: Vec2,
     cone_mid: Vec2,
+    /// Index of the roadmap obstacle whose corner this is ([`NO_OWNER`] for none).
+    owner: u32,
 }
+
+/// The owner of a circle that is no obstacle's corner.
+const NO_OWNER: u32 = u32::MAX;
 
 impl Circle {
     /// A point as a circle of radius 0 that every direction supports (the start and the goal).
@@ -112,6 +117,15 @@ impl Circle {
             width,
             cone_end: rotate(cone_start, width),
             cone_mid: rotate(cone_start, width / 2.0),
+            owner: NO_OWNER,
+        }
+    }
+
+    /// This circle as the corner of roadmap obstacle `owner`.
+    fn owned_by(self, owner: usize) -> Self {
+        Self {
+            owner: owner as u32,
+            ..self
         }
     }
 
@@ -222,7 +236,7 @@ impl Roadmap {
                     j != i && q.clearance(center) <= -o.radius + SLACK && q.clearance(center) < 0.0
                 });
                 if !covered {
-                    circles.push(Circle::new(center, o.radius, cone_start, width));
+                    circles.push(Circle::new(center, o.radius, cone_start, width).owned_by(i));
                 }
             }
         }
@@ -256,13 +270,38 @@ impl Roadmap {
             && self.obstacles.iter().all(|o| o.segment_clear(a, b, slack))
     }
 
-    /// Whether the chords of an arc (see [`Circle::arc_points`]) from `start` are free.
-    pub fn chords_free(&self, start: Vec2, points: &[Vec2]) -> bool {
-        let mut prev = start;
-        points.iter().all(|&p| {
-            let ok = self.segment_free(prev, p, SAGITTA + SLACK);
-            prev = p;
-            ok
+    /// Whether the chords of an arc of `circle` (see [`Circle::arc_points`]) from `start` are
+    /// free, within [`SAGITTA`], and within the limits. Obstacle by obstacle: the circle's own obstacle is clear by
+    /// construction (the arc stays in the corner's cone, at the corner's radius); one whose
+    /// bounds miss the chords', or whose clearance at the circle's center exceeds its radius
+    /// (every chord lies in the disk), is clear at once; only the rest test each chord.
+    pub fn chords_free(&self, circle: &Circle, start: Vec2, points: &[Vec2]) -> bool {
+        let slack = SAGITTA + SLACK;
+        let (mut lo, mut hi) = (start, start);
+        for &p in points {
+            lo = lo.min(p);
+            hi = hi.max(p);
+        }
+        if !(self.within_limits(lo) && self.within_limits(hi)) {
+            return false;
+        }
+        let (lo, hi) = (lo - Vec2::splat(slack), hi + Vec2::splat(slack));
+        self.obstacles.iter().enumerate().all(|(i, o)| {
+            if i as u32 == circle.owner
+                || hi.x < o.lo.x
+                || hi.y < o.lo.y
+                || lo.x > o.hi.x
+                || lo.y > o.hi.y
+                || o.core.signed_distance(circle.center) - o.radius - circle.radius >= -slack
+            {
+                return true;
+            }
+            let mut prev = start;
+            points.iter().all(|&p| {
+                let ok = o.segment_clear(prev, p, slack);
+                prev = p;
+                ok
+            })
         })
     }
 }
