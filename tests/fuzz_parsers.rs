@@ -96,7 +96,30 @@ fn apply(text: &str, edits: &[Edit]) -> String {
     String::from_utf8_lossy(&b).into_owned()
 }
 
-/// An accepted puzzle must be valid and survive both formats.
+/// Largest difference (radians) a rotation may come back with from a .g file, which stores it
+/// as a quaternion: the yaw read back is `atan2` of its cosine and sine, exact only to rounding.
+const QUATERNION_YAW: f64 = 1e-12;
+
+/// `back` with every angle that is within [`QUATERNION_YAW`] of `p`'s replaced by `p`'s, so that
+/// only a real difference remains for the comparison.
+fn yaws_as_in(mut back: Puzzle, p: &Puzzle) -> Puzzle {
+    let snap = |b: &mut f64, a: f64| {
+        if (*b - a).abs() <= QUATERNION_YAW {
+            *b = a;
+        }
+    };
+    snap(&mut back.goal.angle, p.goal.angle);
+    for (b, a) in back.walls.iter_mut().zip(&p.walls) {
+        snap(&mut b.shape.angle, a.shape.angle);
+    }
+    for (b, a) in back.objects.iter_mut().zip(&p.objects) {
+        snap(&mut b.shape.angle, a.shape.angle);
+    }
+    back
+}
+
+/// An accepted puzzle must be valid and survive both formats (TOML exactly, .g up to the
+/// rounding of its quaternions).
 fn accepted_is_sound(p: &Puzzle) {
     p.validate().expect("accepted puzzles are valid");
     let t = puzzle::to_toml_string(p).expect("writes TOML");
@@ -105,7 +128,7 @@ fn accepted_is_sound(p: &Puzzle) {
     for d in [rai::Dialect::Robotic, rai::Dialect::Benchmark] {
         let back =
             rai::import_str(&rai::to_g_string(p, d), Path::new("again.g")).expect("re-imports");
-        assert_eq!(&back.puzzle, p, "{d:?}");
+        assert_eq!(&yaws_as_in(back.puzzle, p), p, "{d:?}");
     }
 }
 

@@ -129,7 +129,16 @@ pub fn exact_path(
     exact_path_in(&map, cs, start, goal, cfg, stop)
 }
 
+/// Expansions the backward probe of [`exact_path_in`] may take: enough to exhaust a pocket
+/// around the goal of a few corners, small beside a search that finds a path.
+const PROBE_EXPANSIONS: usize = 8;
+
 /// [`exact_path`] on a roadmap built beforehand from `cs`.
+///
+/// Before searching from the start, a search from the goal with [`PROBE_EXPANSIONS`] expansions
+/// looks for a pocket: the free space is the same both ways, so a goal whose tangents are all
+/// exhausted reaches nothing, and there is no path (the forward search would have to exhaust
+/// everything reachable from the start to say so).
 pub fn exact_path_in(
     map: &Roadmap,
     cs: &CSpace,
@@ -144,6 +153,35 @@ pub fn exact_path_in(
     if map.segment_free(start, goal, SLACK) {
         return checked(cs, vec![start, goal]);
     }
+    if let Search::Exhausted = astar(map, goal, start, PROBE_EXPANSIONS, stop) {
+        // Once the stop has fired the caller hears that, as from any planner.
+        return if stop.stopped() {
+            ExactOutcome::Stopped
+        } else {
+            ExactOutcome::NoPath
+        };
+    }
+    match astar(map, start, goal, cfg.max_expansions, stop) {
+        Search::Found(path) => checked(cs, path),
+        Search::Exhausted => ExactOutcome::NoPath,
+        Search::Budget => ExactOutcome::Budget,
+        Search::Stopped => ExactOutcome::Stopped,
+    }
+}
+
+/// How one A* over the tangents ended.
+enum Search {
+    /// The shortest polyline from the start to the goal (not yet checked unshrunk).
+    Found(Vec<Vec2>),
+    /// Every tangent reachable from the start was expanded.
+    Exhausted,
+    /// More than the given expansions were needed.
+    Budget,
+    Stopped,
+}
+
+/// A* from `start` to `goal` over the tangents of `map`, both points free (see the module doc).
+fn astar(map: &Roadmap, start: Vec2, goal: Vec2, max_expansions: usize, stop: &Stop) -> Search {
     let q = Query { map, start, goal };
     let mut reached: Vec<Reached> = Vec::new();
     let mut closed: FxHashSet<u64> = FxHashSet::default();
@@ -192,18 +230,18 @@ pub fn exact_path_in(
         });
         let here = (reached.len() - 1) as u32;
         if e.circle == GOAL {
-            return checked(cs, polyline(&reached, here, &|i| q.circle(i)));
+            return Search::Found(polyline(&reached, here, &|i| q.circle(i)));
         }
         expansions += 1;
         if poll.stopped() {
-            return ExactOutcome::Stopped;
+            return Search::Stopped;
         }
-        if expansions > cfg.max_expansions {
-            return ExactOutcome::Budget;
+        if expansions > max_expansions {
+            return Search::Budget;
         }
         q.expand(&reached[here as usize], here, &mut open, &closed);
     }
-    ExactOutcome::NoPath
+    Search::Exhausted
 }
 
 /// One query's circles: the roadmap's, and the start and goal as points.
@@ -306,5 +344,92 @@ fn checked(cs: &CSpace, path: Vec<Vec2>) -> ExactOutcome {
         ExactOutcome::Found(path)
     } else {
         ExactOutcome::Unsupported
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+
+    use super::*;
+    use crate::geometry::Obstacle;
+    use crate::motion::cspace::CObstacle;
+    use crate::motion::polygon::Polygon;
+
+    /// The goal-side probe only ever says "no path" when the search from the start, run to
+    /// exhaustion, says so too; and a path found is the one the search alone finds. Random
+    /// rooms of boxes, with some goals walled into pockets.
+    #[test]
+    fn the_probe_agrees_with_the_full_search() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+        let (mut none, mut found) = (0, 0);
+        for _ in 0..300 {
+            let mut obstacles = Vec::new();
+            for i in 0..rng.random_range(3..12) {
+                let c = Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+                let h = Vec2::new(rng.random_range(0.05..0.6), rng.random_range(0.05..0.6));
+                let core = Polygon::hull(&[
+                    c - h,
+                    c + Vec2::new(h.x, -h.y),
+                    c + h,
+                    c + Vec2::new(-h.x, h.y),
+                ]);
+                obstacles.push(CObstacle {
+                    core,
+                    radius: rng.random_range(0.0..0.3),
+                    obstacle: Obstacle::Wall(i),
+                });
+            }
+            let goal = Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+            if rng.random_bool(0.5) {
+                // A ring of four walls around the goal, sometimes with a gap.
+                let gap = if rng.random_bool(0.5) { 0.0 } else { 0.5 };
+                for (k, (dx, dy, hx, hy)) in [
+                    (0.0, 0.6, 0.7, 0.05),
+                    (0.0, -0.6, 0.7, 0.05),
+                    (0.6, gap, 0.05, 0.7 - gap),
+                    (-0.6, 0.0, 0.05, 0.7),
+                ]
+                .into_iter()
+                .enumerate()
+                {
+                    let c = goal + Vec2::new(dx, dy);
+                    let h = Vec2::new(hx, hy);
+                    let core = Polygon::hull(&[
+                        c - h,
+                        c + Vec2::new(h.x, -h.y),
+                        c + h,
+                        c + Vec2::new(-h.x, h.y),
+                    ]);
+                    obstacles.push(CObstacle {
+                        core,
+                        radius: 0.1,
+                        obstacle: Obstacle::Wall(100 + k),
+                    });
+                }
+            }
+            let cs = CSpace::from_obstacles(obstacles, [-3.0, 3.0, -3.0, 3.0]);
+            let start = Vec2::new(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
+            let map = Roadmap::new(&cs);
+            if !map.point_free(start)
+                || !map.point_free(goal)
+                || map.segment_free(start, goal, SLACK)
+            {
+                continue;
+            }
+            let stop = Stop::never();
+            let cfg = ExactConfig::default();
+            let alone = astar(&map, start, goal, cfg.max_expansions, &stop);
+            match (exact_path_in(&map, &cs, start, goal, &cfg, &stop), alone) {
+                (ExactOutcome::NoPath, Search::Exhausted) => none += 1,
+                (ExactOutcome::Found(p), Search::Found(q)) => {
+                    assert_eq!(p, q);
+                    found += 1;
+                }
+                (ExactOutcome::Unsupported, Search::Found(_)) => {}
+                (a, _) => panic!("probe and search disagree: {a:?} from {start} to {goal}"),
+            }
+        }
+        assert!(none > 20 && found > 20, "{none} {found}");
     }
 }
