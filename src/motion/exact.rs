@@ -356,6 +356,21 @@ mod tests {
     use crate::motion::cspace::CObstacle;
     use crate::motion::polygon::Polygon;
 
+    /// A C-obstacle: the box of center `c` and half extents `h`, rounded by `radius`.
+    fn box_obstacle(c: Vec2, h: Vec2, radius: f64, wall: usize) -> CObstacle {
+        let corners = [
+            c - h,
+            c + Vec2::new(h.x, -h.y),
+            c + h,
+            c + Vec2::new(-h.x, h.y),
+        ];
+        CObstacle {
+            core: Polygon::hull(&corners),
+            radius,
+            obstacle: Obstacle::Wall(wall),
+        }
+    }
+
     /// The goal-side probe only ever says "no path" when the search from the start, run to
     /// exhaustion, says so too; and a path found is the one the search alone finds. Random
     /// rooms of boxes, with some goals walled into pockets.
@@ -368,17 +383,7 @@ mod tests {
             for i in 0..rng.random_range(3..12) {
                 let c = Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
                 let h = Vec2::new(rng.random_range(0.05..0.6), rng.random_range(0.05..0.6));
-                let core = Polygon::hull(&[
-                    c - h,
-                    c + Vec2::new(h.x, -h.y),
-                    c + h,
-                    c + Vec2::new(-h.x, h.y),
-                ]);
-                obstacles.push(CObstacle {
-                    core,
-                    radius: rng.random_range(0.0..0.3),
-                    obstacle: Obstacle::Wall(i),
-                });
+                obstacles.push(box_obstacle(c, h, rng.random_range(0.0..0.3), i));
             }
             let goal = Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
             if rng.random_bool(0.5) {
@@ -393,19 +398,8 @@ mod tests {
                 .into_iter()
                 .enumerate()
                 {
-                    let c = goal + Vec2::new(dx, dy);
-                    let h = Vec2::new(hx, hy);
-                    let core = Polygon::hull(&[
-                        c - h,
-                        c + Vec2::new(h.x, -h.y),
-                        c + h,
-                        c + Vec2::new(-h.x, h.y),
-                    ]);
-                    obstacles.push(CObstacle {
-                        core,
-                        radius: 0.1,
-                        obstacle: Obstacle::Wall(100 + k),
-                    });
+                    let (c, h) = (goal + Vec2::new(dx, dy), Vec2::new(hx, hy));
+                    obstacles.push(box_obstacle(c, h, 0.1, 100 + k));
                 }
             }
             let cs = CSpace::from_obstacles(obstacles, [-3.0, 3.0, -3.0, 3.0]);
