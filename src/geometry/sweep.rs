@@ -181,17 +181,16 @@ impl World {
                 if point_segment_distance(c, pa, pb) > reach {
                     continue;
                 }
-                let sa = part.distance(a + off, shape, c);
-                let sb = part.distance(b + off, shape, c);
+                let sa = part.distance(pa, shape, c);
+                let sb = part.distance(pb, shape, c);
                 // 1-Lipschitz lower bound over the segment.
                 if (sa.distance + sb.distance - len) / 2.0 >= -COLLISION_TOLERANCE {
                     continue;
                 }
-                let ends = (a + off, b + off);
-                if clear_by_tangents(part, ends, shape, c, (sa, sb), -COLLISION_TOLERANCE) {
+                if clear_by_tangents(part, (pa, pb), shape, c, (sa, sb), -COLLISION_TOLERANCE) {
                     continue;
                 }
-                let (v, t) = part_minimum(part, a + off, b + off, shape, c);
+                let (v, t) = part_minimum(part, pa, pb, shape, c);
                 if v < -COLLISION_TOLERANCE && worst.is_none_or(|w| v < w.distance) {
                     worst = Some(SweepMinimum {
                         distance: v,

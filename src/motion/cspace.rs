@@ -225,12 +225,7 @@ impl CSpace {
             let q = a + (b - a) * ((k + 1) as f64 / pieces as f64);
             self.near((p + q) / 2.0).iter().all(|&i| {
                 let o = &self.obstacles[i as usize];
-                let t = o.radius - PLAN_MARGIN;
-                if t > 0.0 {
-                    o.core.segment_keeps(p, q, t)
-                } else {
-                    o.core.segment_signed_distance(p, q) >= t
-                }
+                o.core.segment_at_least(p, q, o.radius - PLAN_MARGIN)
             })
         })
     }

@@ -228,6 +228,16 @@ impl Polygon {
         -best.max(0.0)
     }
 
+    /// Whether [`Polygon::segment_signed_distance`] of `a`-`b` is at least `t` meters: for a
+    /// positive `t` by the cheaper [`Polygon::segment_keeps`], else by the signed distance.
+    pub fn segment_at_least(&self, a: Vec2, b: Vec2, t: f64) -> bool {
+        if t > 0.0 {
+            self.segment_keeps(a, b, t)
+        } else {
+            self.segment_signed_distance(a, b) >= t
+        }
+    }
+
     /// Whether the segment `a`-`b` keeps at least `t` meters (`t > 0`) from the polygon, i.e.
     /// [`Polygon::segment_distance`] `>= t`; decided by the bounding circle where it can, else
     /// feature by feature on squared distances, stopping at the first one nearer than `t`.

@@ -67,19 +67,13 @@ impl Rounded {
     }
 
     /// Whether the segment `a`-`b` has clearance at least `-slack` (meters): its signed distance
-    /// to the core minus the radius; by the cheaper distance test where that threshold is
-    /// positive.
+    /// to the core minus the radius.
     fn segment_clear(&self, a: Vec2, b: Vec2, slack: f64) -> bool {
         let (lo, hi) = (a.min(b), a.max(b));
         if hi.x < self.lo.x || hi.y < self.lo.y || lo.x > self.hi.x || lo.y > self.hi.y {
             return true;
         }
-        let t = self.radius - slack;
-        if t > 0.0 {
-            self.core.segment_keeps(a, b, t)
-        } else {
-            self.core.segment_signed_distance(a, b) >= t
-        }
+        self.core.segment_at_least(a, b, self.radius - slack)
     }
 }
 
@@ -271,10 +265,11 @@ impl Roadmap {
     }
 
     /// Whether the chords of an arc of `circle` (see [`Circle::arc_points`]) from `start` are
-    /// free, within [`SAGITTA`], and within the limits. Obstacle by obstacle: the circle's own obstacle is clear by
-    /// construction (the arc stays in the corner's cone, at the corner's radius); one whose
-    /// bounds miss the chords', or whose clearance at the circle's center exceeds its radius
-    /// (every chord lies in the disk), is clear at once; only the rest test each chord.
+    /// free, within [`SAGITTA`], and within the limits. Obstacle by obstacle: the circle's own
+    /// obstacle is clear by construction (the arc stays in the corner's cone, at the corner's
+    /// radius); one whose bounds miss the chords', or whose clearance at the circle's center
+    /// exceeds its radius (every chord lies in the disk), is clear at once; only the rest test
+    /// each chord.
     pub fn chords_free(&self, circle: &Circle, start: Vec2, points: &[Vec2]) -> bool {
         let slack = SAGITTA + SLACK;
         let (mut lo, mut hi) = (start, start);
