@@ -145,3 +145,24 @@ fn the_recorded_demonstrations_guide_hum_r_to_valid_plans_on_wall_and_maze() {
         validate(&p, &plan).expect("the plan validates");
     }
 }
+
+/// Three rows of wall, each gap plugged by a box: every configuration on the way scores the
+/// same s(x), and the route's blockers (search::Progress) order them, so that Rnd+FPR clears
+/// the rows one by one.
+#[test]
+fn a_goal_behind_three_plugged_rows_is_reached_by_clearing_them() {
+    let p = load("three-rows");
+    for seed in [7, 8, 9] {
+        let (st, _) = solve(&p, "rnd-fpr", seed, 120.0);
+        let Status::Solved(plan) = st else {
+            panic!("seed {seed}: {st:?}")
+        };
+        validate(&p, &plan).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+        // The cube and the three boxes move at least once each.
+        assert!(
+            plan.carries() >= 4,
+            "seed {seed}: {} carries",
+            plan.carries()
+        );
+    }
+}

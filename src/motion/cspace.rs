@@ -164,6 +164,24 @@ impl CSpace {
         }
     }
 
+    /// The C-space of object `o` moved alone among the walls (no agent, no other object),
+    /// every C-obstacle shrunk by `shrink` meters, within the agent's limits grown by the reach
+    /// of any carry of it (the agent's radius and the object's bounding radius) and `shrink`:
+    /// a relaxation of every carry of `o`, so that what it cannot do, no carry can.
+    pub fn object_among_walls(world: &World, o: usize, shrink: f64) -> Self {
+        let object = world.object_shape(o);
+        let obstacles = world
+            .walls()
+            .enumerate()
+            .filter_map(|(i, (wall, c))| {
+                CObstacle::of(object, Vec2::ZERO, wall, c, Obstacle::Wall(i)).shrunk(shrink)
+            })
+            .collect();
+        let grow = world.agent_shape().radius() + object.bounding_radius() + shrink;
+        let [x0, x1, y0, y1] = world.limits();
+        Self::from_obstacles(obstacles, [x0 - grow, x1 + grow, y0 - grow, y1 + grow])
+    }
+
     /// The C-obstacles.
     pub fn obstacles(&self) -> &[CObstacle] {
         &self.obstacles

@@ -9,30 +9,13 @@
 //! for a path from the start to each. The C-obstacles are shrunk by the model's tolerance
 //! first, so that a path allowed by the tolerance is never missed.
 
-use crate::geometry::{COLLISION_TOLERANCE, Obstacle, Vec2};
+use crate::geometry::{COLLISION_TOLERANCE, Vec2};
 use crate::motion::{CObstacle, CSpace, ExactConfig, ExactOutcome, Roadmap, exact_path_in};
 use crate::stop::Stop;
 use crate::task::Task;
 
 /// Tangents the exact planner may expand per query before the proof gives up undecided.
 const EXPANSIONS: usize = 100_000;
-
-/// The object's C-space among the walls alone, every C-obstacle shrunk by the tolerance.
-fn object_cspace(task: &Task, o: usize) -> CSpace {
-    let world = task.world();
-    let object = world.object_shape(o);
-    let tol = COLLISION_TOLERANCE;
-    let obstacles = world
-        .walls()
-        .enumerate()
-        .filter_map(|(i, (wall, c))| {
-            CObstacle::of(object, Vec2::ZERO, wall, c, Obstacle::Wall(i)).shrunk(tol)
-        })
-        .collect();
-    let grow = world.agent_shape().radius() + object.bounding_radius() + tol;
-    let [x0, x1, y0, y1] = world.limits();
-    CSpace::from_obstacles(obstacles, [x0 - grow, x1 + grow, y0 - grow, y1 + grow])
-}
 
 /// The signed clearance of `p` from one C-obstacle: negative inside.
 fn clearance(o: &CObstacle, p: Vec2) -> f64 {
@@ -128,7 +111,7 @@ pub fn goal_walled_off(task: &Task) -> bool {
     if g.contains(start.to_array()) {
         return false;
     }
-    let cs = object_cspace(task, o);
+    let cs = CSpace::object_among_walls(task.world(), o, COLLISION_TOLERANCE);
     let map = Roadmap::new(&cs);
     if !map.point_free(start) {
         return false;

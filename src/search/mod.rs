@@ -14,11 +14,13 @@
 mod config;
 mod context;
 mod events;
+mod progress;
 mod reject;
 mod tree;
 
 pub use config::{Method, Preset, SearchConfig, UnknownName};
 pub use events::{Failure, ImproveSource, Improvement, Proposal, SearchEvent};
+pub use progress::Progress;
 pub use reject::{MAX_SIMILAR, similarity_key};
 
 use std::time::Instant;
@@ -38,6 +40,7 @@ use crate::stop::Stop;
 use crate::subproblem::{PickPlace, SubFailure, SubStats, Subgoal, sub_solve_in, to_plan};
 use crate::task::Task;
 use context::Context;
+use progress::Routes;
 use tree::Tree;
 
 /// How many times a configuration may be expanded.
@@ -57,6 +60,8 @@ pub struct Node {
     pub parent: Option<(usize, PickPlace)>,
     /// s(x).
     pub score: f64,
+    /// The tie-break of equal scores under Prio ([`Progress`]).
+    pub progress: Progress,
     /// How often it was expanded.
     pub visits: u32,
     /// Hum: the index in the puzzle's Hum subgoal list after the last one placed on the way to
@@ -106,6 +111,8 @@ pub struct ForwardSearch {
     unsolvable: Option<Unsolvable>,
     /// Whether the proof has run (it runs at most once).
     proof_tried: bool,
+    /// The goal object's routes, for [`Node::progress`] (`None` without a goal object).
+    routes: Option<Routes>,
 }
 
 impl ForwardSearch {
@@ -126,10 +133,13 @@ impl ForwardSearch {
         } else {
             (Status::Exhausted, 0.0)
         };
+        let mut routes = task.has_goal_object().then(|| Routes::new(&task));
+        let progress = progress_of(&mut routes, &task, &x0, &Stop::never());
         tree.nodes.push(Node {
             state: x0,
             parent: None,
             score,
+            progress,
             visits: 0,
             hum_next: 0,
         });
@@ -142,6 +152,7 @@ impl ForwardSearch {
             stop: Stop::never(),
             unsolvable: None,
             proof_tried: false,
+            routes,
         }
     }
 
@@ -240,11 +251,7 @@ impl ForwardSearch {
             self.step_baseline(&mut events);
             return events;
         }
-        let task = &self.ctx.task;
-        let goal = Vec2::from(task.goal().center);
-        let selected = self
-            .tree
-            .select(self.ctx.cfg.prio, task.goal_object(), goal, &mut self.rng);
+        let selected = self.tree.select(self.ctx.cfg.prio, &mut self.rng);
         let Some(node) = selected else {
             self.status = Status::Exhausted;
             events.push(SearchEvent::Exhausted);
@@ -411,12 +418,14 @@ impl ForwardSearch {
             }
             self.tree.note_similar(&next, cell);
             let score = ctx.task.score(&next);
+            let progress = progress_of(&mut self.routes, &ctx.task, &next, &self.stop);
             let to = self.tree.nodes.len();
             let hum_next = hum.map_or(hum_next, |k| k + 1);
             self.tree.nodes.push(Node {
                 state: next,
                 parent: Some((node, step.clone())),
                 score,
+                progress,
                 visits: 0,
                 hum_next,
             });
@@ -550,4 +559,16 @@ fn cap_reached(
         configurations: nodes,
     });
     true
+}
+
+/// The progress of `x` by `routes`; without routes (no goal object) none is measured and
+/// every configuration ties.
+fn progress_of(routes: &mut Option<Routes>, task: &Task, x: &State, stop: &Stop) -> Progress {
+    match routes {
+        Some(r) => r.progress(task, x, stop),
+        None => Progress {
+            blockers: 0,
+            to_go: 0.0,
+        },
+    }
 }

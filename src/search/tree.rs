@@ -7,7 +7,6 @@ use rand::seq::IndexedRandom;
 
 use super::reject::{MAX_SIMILAR, similarity_key};
 use super::{MAX_VISITS, Node};
-use crate::geometry::Vec2;
 use crate::state::State;
 use crate::subproblem::PickPlace;
 
@@ -37,15 +36,9 @@ impl Tree {
     }
 
     /// `select_node`: among the configurations tried least often (and fewer than twice), the
-    /// best scoring (Prio; ties to the goal object nearer `goal`, then to the older) or a
+    /// best scoring (Prio; ties to the better [`super::Progress`], then to the older) or a
     /// random one.
-    pub fn select(
-        &self,
-        prio: bool,
-        goal_object: usize,
-        goal: Vec2,
-        rng: &mut impl Rng,
-    ) -> Option<usize> {
+    pub fn select(&self, prio: bool, rng: &mut impl Rng) -> Option<usize> {
         let least = self
             .nodes
             .iter()
@@ -56,14 +49,13 @@ impl Tree {
             .filter(|&i| self.nodes[i].visits == least)
             .collect();
         if prio {
-            // s(x) has few levels: ties go to the goal object nearer the goal, then to the older
-            // configuration.
-            let dist = |i: usize| (self.nodes[i].state.objects[goal_object] - goal).length();
+            // s(x) has few levels: ties go to fewer blockers and a shorter route of the goal
+            // object, then to the older configuration.
             open.iter().copied().max_by(|&a, &b| {
-                self.nodes[a]
-                    .score
-                    .total_cmp(&self.nodes[b].score)
-                    .then(dist(b).total_cmp(&dist(a)))
+                let (na, nb) = (&self.nodes[a], &self.nodes[b]);
+                na.score
+                    .total_cmp(&nb.score)
+                    .then(nb.progress.cmp_rank(&na.progress))
                     .then(b.cmp(&a))
             })
         } else {
