@@ -175,6 +175,7 @@ fn unsolvable_puzzles_are_warned_about_and_end_at_once() {
             "closed-room-25",
             "the goal region is walled off from 'cube'",
         ),
+        ("locked-out-25", "the agent cannot get to 'cube'"),
     ] {
         let f = Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("tests/data/unsolvable")

@@ -145,6 +145,61 @@ fn a_room_whose_door_is_narrower_than_the_cube_is_walled_off() {
     }
 }
 
+/// The cube and the goal inside a room whose one door is exactly the agent's width: the agent
+/// walks in and the search solves it; the door 4e-4 m narrower (2e-4 m into each side, beyond
+/// the tolerance): the agent can never touch the cube, and the search ends at once saying so.
+#[test]
+fn a_cube_behind_a_door_narrower_than_the_agent_is_unreachable() {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    for k in 0..6 {
+        let angle = rng.random_range(-3.2..3.2);
+        let at = Vec2::new(rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3));
+        let f = frame(at, angle);
+        for (door, proven) in [(0.4, false), (0.4 - 4e-4, true)] {
+            let h = door / 2.0;
+            let walls = vec![
+                block(&f, angle, [-0.7, 0.7], [-0.7, -0.5]),
+                block(&f, angle, [-0.7, 0.7], [0.5, 0.7]),
+                block(&f, angle, [-0.7, -0.5], [-0.5, 0.5]),
+                block(&f, angle, [0.5, 0.7], [-0.5, -h]),
+                block(&f, angle, [0.5, 0.7], [h, 0.5]),
+            ];
+            let p = scene(
+                walls,
+                angle,
+                [f(1.1, 0.6), f(-0.2, 0.0), f(0.2, 0.3)],
+                [0.3, 0.3],
+            );
+            let r = prove_unsolvable(&Task::new(p.clone()));
+            assert_eq!(
+                matches!(r, Some(Unsolvable::GoalObjectUnreachable { .. })),
+                proven,
+                "angle {angle}, door {door}: {r:?}"
+            );
+            if proven {
+                let mut s = ForwardSearch::new(p, Preset::RndFpr.config(), 0);
+                let events = s.step();
+                assert!(
+                    events.iter().any(|e| matches!(e, SearchEvent::Unsolvable { reason } if reason.contains("cannot get to 'cube'"))),
+                    "{events:?}"
+                );
+                assert_eq!(s.status(), &Status::Exhausted);
+                assert_eq!(s.counts().subproblems, 0);
+            } else if k < 2 {
+                // The agent walks in through the exact-width door and carries the cube.
+                let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 0);
+                let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+                match s.run(Some(deadline), |_| {}).clone() {
+                    Status::Solved(plan) => {
+                        subgoal::plan::validate(&p, &plan).expect("valid");
+                    }
+                    other => panic!("angle {angle}: {other:?}"),
+                }
+            }
+        }
+    }
+}
+
 /// No puzzle with a plan is called unsolvable: the project's own puzzles and every benchmark
 /// scene (each solved in the benchmark).
 #[test]

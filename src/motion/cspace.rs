@@ -182,6 +182,21 @@ impl CSpace {
         Self::from_obstacles(obstacles, [x0 - grow, x1 + grow, y0 - grow, y1 + grow])
     }
 
+    /// The C-space of the free agent among the walls alone (every object out of the way),
+    /// every C-obstacle shrunk by `shrink` meters, within the agent's limits: a relaxation of
+    /// every motion of the agent, free or carrying.
+    pub fn agent_among_walls(world: &World, shrink: f64) -> Self {
+        let agent = world.agent_shape();
+        let obstacles = world
+            .walls()
+            .enumerate()
+            .filter_map(|(i, (wall, c))| {
+                CObstacle::of(agent, Vec2::ZERO, wall, c, Obstacle::Wall(i)).shrunk(shrink)
+            })
+            .collect();
+        Self::from_obstacles(obstacles, world.limits())
+    }
+
     /// The C-obstacles.
     pub fn obstacles(&self) -> &[CObstacle] {
         &self.obstacles

@@ -5,19 +5,24 @@
 //! may penetrate by up to [`COLLISION_TOLERANCE`]): it refuses more only when even that slack
 //! admits nothing. Where a proof cannot decide within its budget it claims nothing.
 //!
-//! Two reasons are proven:
+//! Three reasons are proven:
 //! - [`Unsolvable::GoalUnholdable`] ([`hold`]): no place of the goal object's center in the
 //!   goal region is clear of the walls with the agent touching the object and clear as well,
 //!   so no carry can end there;
 //! - [`Unsolvable::GoalWalledOff`] ([`walled`]): the goal object, moved alone (smaller than any
-//!   carry of it), cannot get from its start to any place in the region.
+//!   carry of it), cannot get from its start to any place in the region;
+//! - [`Unsolvable::GoalObjectUnreachable`] ([`reach`]): the agent, alone among the walls
+//!   (freer than with any object in its way), cannot get from its start to any place touching
+//!   the goal object where it starts, so it can never pick it.
 //!
 //! [`COLLISION_TOLERANCE`]: crate::geometry::COLLISION_TOLERANCE
 
 mod hold;
+mod reach;
 mod walled;
 
 pub use hold::goal_unholdable;
+pub use reach::goal_object_unreachable;
 pub use walled::goal_walled_off;
 
 use crate::task::Task;
@@ -30,6 +35,9 @@ pub enum Unsolvable {
     GoalUnholdable { object: String },
     /// The goal object cannot move from its start to any place in the goal region, even alone.
     GoalWalledOff { object: String },
+    /// The agent cannot get to any place touching the goal object, even with every other object
+    /// out of its way.
+    GoalObjectUnreachable { object: String },
 }
 
 impl std::fmt::Display for Unsolvable {
@@ -45,6 +53,11 @@ impl std::fmt::Display for Unsolvable {
                 f,
                 "the goal region is walled off from '{object}': even alone, the object cannot \
                  move from its start to any place in the region without penetrating a wall"
+            ),
+            Unsolvable::GoalObjectUnreachable { object } => write!(
+                f,
+                "the agent cannot get to '{object}': even with every other object out of the \
+                 way, the walls leave no path from its start to any place touching it"
             ),
         }
     }
@@ -68,6 +81,9 @@ pub fn prove_unsolvable(task: &Task) -> Option<Unsolvable> {
     }
     if goal_walled_off(task) {
         return Some(Unsolvable::GoalWalledOff { object });
+    }
+    if goal_object_unreachable(task) {
+        return Some(Unsolvable::GoalObjectUnreachable { object });
     }
     None
 }

@@ -60,7 +60,7 @@ fn blocked(o: &CObstacle, a: Vec2, b: Vec2) -> Option<(f64, f64)> {
 
 /// The free intervals of the segment a-b: [0, 1] minus the open blocked intervals, clipped to
 /// the C-space's limits.
-fn free_intervals(cs: &CSpace, a: Vec2, b: Vec2) -> Vec<(f64, f64)> {
+pub(super) fn free_intervals(cs: &CSpace, a: Vec2, b: Vec2) -> Vec<(f64, f64)> {
     let [x0, x1, y0, y1] = cs.limits();
     // The part within the limits (a convex box): clip t to where both coordinates fit.
     let (mut t0, mut t1) = (0.0f64, 1.0f64);

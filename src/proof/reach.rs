@@ -1,0 +1,71 @@
+//! The agent cannot get to the goal object.
+//!
+//! Objects only move when the agent carries them, so the first pick of the goal object happens
+//! where it starts, with the agent at a point p touching it: within the touch tolerance of the
+//! object, i.e. in the object's C-obstacle for the agent grown by that tolerance, C. Up to then
+//! the agent moves among walls and objects; with the objects taken away it can only go farther,
+//! so if the agent alone among the walls cannot get from its start into C, no plan exists.
+//!
+//! C is convex (a polygon rounded by a radius R), so it lies inside the polygon P = core (+)
+//! the regular 16-gon circumscribed about the disk of radius R (with one more tolerance of
+//! margin). From a start outside P, every path into C crosses the boundary of P at a free
+//! point, and the free parts of P's edges are intervals, each connected: one point per interval
+//! decides it, as in [`super::walled`]. The walls' C-obstacles are shrunk by the model's
+//! tolerance first, so that a path the tolerance allows is never missed. A start inside P (or
+//! one the exact planner cannot decide from) proves nothing.
+
+use super::walled::free_intervals;
+use crate::geometry::{COLLISION_TOLERANCE, Vec2};
+use crate::motion::{CSpace, ExactConfig, ExactOutcome, Polygon, Roadmap, exact_path_in};
+use crate::stop::Stop;
+use crate::task::Task;
+
+/// Tangents the exact planner may expand per query before the proof gives up undecided.
+const EXPANSIONS: usize = 100_000;
+/// Sides of the polygon circumscribed about the rounding of C.
+const SIDES: usize = 16;
+
+/// Whether the agent provably cannot touch the goal object where it starts (see the module
+/// doc); `false` also when undecided.
+pub fn goal_object_unreachable(task: &Task) -> bool {
+    let world = task.world();
+    let o = task.goal_object();
+    let at = task.start().objects[o];
+    let start = task.start().agent;
+    let tol = COLLISION_TOLERANCE;
+    let object = world.object_shape(o);
+    // C: core (+) disk(R); the touch tolerance and one more of margin.
+    let r = object.radius() + world.agent_shape().radius() + 2.0 * tol;
+    let outer = r / (std::f64::consts::PI / SIDES as f64).cos();
+    let ring: Vec<Vec2> = (0..SIDES)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / SIDES as f64;
+            Vec2::new(a.cos(), a.sin()) * outer
+        })
+        .collect();
+    let p = Polygon::minkowski(&object.core_vertices(), at, &ring, Vec2::ZERO);
+    if p.signed_distance(start) <= 0.0 {
+        return false;
+    }
+    let cs = CSpace::agent_among_walls(world, tol);
+    let map = Roadmap::new(&cs);
+    if !map.point_free(start) {
+        return false;
+    }
+    let cfg = ExactConfig {
+        max_expansions: EXPANSIONS,
+    };
+    let stop = Stop::never();
+    let v = p.vertices();
+    for k in 0..v.len() {
+        let (a, b) = (v[k], v[(k + 1) % v.len()]);
+        for (l, r) in free_intervals(&cs, a, b) {
+            let m = a + (b - a) * ((l + r) / 2.0);
+            match exact_path_in(&map, &cs, start, m, &cfg, &stop) {
+                ExactOutcome::NoPath => {}
+                _ => return false,
+            }
+        }
+    }
+    true
+}
