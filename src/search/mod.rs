@@ -60,8 +60,9 @@ pub struct Node {
     pub parent: Option<(usize, PickPlace)>,
     /// s(x).
     pub score: f64,
-    /// The tie-break of equal scores under Prio ([`Progress`]).
-    pub progress: Progress,
+    /// The tie-break of equal scores under Prio ([`Progress`]): measured when the configuration
+    /// first competes in `select_node` under Prio (`None` until then).
+    pub progress: Option<Progress>,
     /// How often it was expanded.
     pub visits: u32,
     /// Hum: the index in the puzzle's Hum subgoal list after the last one placed on the way to
@@ -111,8 +112,11 @@ pub struct ForwardSearch {
     unsolvable: Option<Unsolvable>,
     /// Whether the proof has run (it runs at most once).
     proof_tried: bool,
-    /// The goal object's routes, for [`Node::progress`] (`None` without a goal object).
+    /// The goal object's routes, for [`Node::progress`]: built when first needed (`None` until
+    /// then, and always without a goal object).
     routes: Option<Routes>,
+    /// The nodes before this index have their [`Node::progress`].
+    measured: usize,
 }
 
 impl ForwardSearch {
@@ -133,13 +137,11 @@ impl ForwardSearch {
         } else {
             (Status::Exhausted, 0.0)
         };
-        let mut routes = task.has_goal_object().then(|| Routes::new(&task));
-        let progress = progress_of(&mut routes, &task, &x0, &Stop::never());
         tree.nodes.push(Node {
             state: x0,
             parent: None,
             score,
-            progress,
+            progress: None,
             visits: 0,
             hum_next: 0,
         });
@@ -152,7 +154,8 @@ impl ForwardSearch {
             stop: Stop::never(),
             unsolvable: None,
             proof_tried: false,
-            routes,
+            routes: None,
+            measured: 0,
         }
     }
 
@@ -240,6 +243,21 @@ impl ForwardSearch {
         }
     }
 
+    /// Measures [`Node::progress`] of every configuration added since the last call; the
+    /// goal object's routes are planned on the first (a search solved from x0 alone, or one
+    /// without Prio, never plans one).
+    fn measure_progress(&mut self) {
+        let task = &self.ctx.task;
+        if !task.has_goal_object() {
+            return;
+        }
+        let routes = self.routes.get_or_insert_with(|| Routes::new(task));
+        for n in &mut self.tree.nodes[self.measured..] {
+            n.progress = Some(routes.progress(task, &n.state));
+        }
+        self.measured = self.tree.nodes.len();
+    }
+
     /// One iteration of the main loop of Alg. 1 (for the baseline alone: one restart). Returns
     /// its events; none once the search has ended.
     pub fn step(&mut self) -> Vec<SearchEvent> {
@@ -250,6 +268,9 @@ impl ForwardSearch {
         if self.ctx.cfg.method == Method::Mbts {
             self.step_baseline(&mut events);
             return events;
+        }
+        if self.ctx.cfg.prio && self.tree.nodes.len() > 1 {
+            self.measure_progress();
         }
         let selected = self.tree.select(self.ctx.cfg.prio, &mut self.rng);
         let Some(node) = selected else {
@@ -418,14 +439,13 @@ impl ForwardSearch {
             }
             self.tree.note_similar(&next, cell);
             let score = ctx.task.score(&next);
-            let progress = progress_of(&mut self.routes, &ctx.task, &next, &self.stop);
             let to = self.tree.nodes.len();
             let hum_next = hum.map_or(hum_next, |k| k + 1);
             self.tree.nodes.push(Node {
                 state: next,
                 parent: Some((node, step.clone())),
                 score,
-                progress,
+                progress: None,
                 visits: 0,
                 hum_next,
             });
@@ -559,16 +579,4 @@ fn cap_reached(
         configurations: nodes,
     });
     true
-}
-
-/// The progress of `x` by `routes`; without routes (no goal object) none is measured and
-/// every configuration ties.
-fn progress_of(routes: &mut Option<Routes>, task: &Task, x: &State, stop: &Stop) -> Progress {
-    match routes {
-        Some(r) => r.progress(task, x, stop),
-        None => Progress {
-            blockers: 0,
-            to_go: 0.0,
-        },
-    }
 }

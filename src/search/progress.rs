@@ -95,15 +95,17 @@ impl Routes {
         }
     }
 
-    /// The goal object's route from `from` (a polyline ending at the target).
-    fn route(&mut self, from: Vec2, stop: &Stop) -> &[Vec2] {
+    /// The goal object's route from `from` (a polyline ending at the target). Not cut short by
+    /// a stop, so that the cache holds only finished routes: [`ROUTE_EXPANSIONS`] bounds it.
+    fn route(&mut self, from: Vec2) -> &[Vec2] {
+        let stop = Stop::never();
         let key = (from.x.to_bits(), from.y.to_bits());
         let (cs, map, target) = (&self.cs, &self.map, self.target);
         self.cache.entry(key).or_insert_with(|| {
             let cfg = ExactConfig {
                 max_expansions: ROUTE_EXPANSIONS,
             };
-            match exact_path_in(map, cs, from, target, &cfg, stop) {
+            match exact_path_in(map, cs, from, target, &cfg, &stop) {
                 ExactOutcome::Found(path) => path,
                 _ => vec![from, target],
             }
@@ -111,14 +113,14 @@ impl Routes {
     }
 
     /// The progress of configuration `x`.
-    pub fn progress(&mut self, task: &Task, x: &State, stop: &Stop) -> Progress {
+    pub fn progress(&mut self, task: &Task, x: &State) -> Progress {
         let g = task.goal_object();
         let to_go = (x.objects[g] - Vec2::from(task.goal().center)).length();
         if x.objects.len() < 2 {
             // Nothing can block: no route needed.
             return Progress { blockers: 0, to_go };
         }
-        let route = self.route(x.objects[g], stop).to_vec();
+        let route = self.route(x.objects[g]).to_vec();
         let world = task.world();
         let moved = world.object_shape(g);
         let blockers = (0..x.objects.len())
@@ -160,9 +162,8 @@ mod tests {
     fn every_plugged_gap_on_the_route_is_a_blocker_until_its_box_is_out() {
         let task = three_rows();
         let mut routes = Routes::new(&task);
-        let stop = Stop::never();
         let mut x = task.start();
-        assert_eq!(routes.progress(&task, &x, &stop).blockers, 3);
+        assert_eq!(routes.progress(&task, &x).blockers, 3);
         // Out of its gap, beside the route: one fewer each time.
         let aside = [
             ("box1", Vec2::new(-1.2, -1.5)),
@@ -172,21 +173,20 @@ mod tests {
         for (k, (name, at)) in aside.into_iter().enumerate() {
             x.objects[index(&task, name)] = at;
             assert_eq!(
-                routes.progress(&task, &x, &stop).blockers,
+                routes.progress(&task, &x).blockers,
                 2 - k as u32,
                 "{name} put aside"
             );
         }
         // Back across the route, in the middle of the second room.
         x.objects[index(&task, "box1")] = Vec2::new(0.0, -0.4);
-        assert_eq!(routes.progress(&task, &x, &stop).blockers, 1);
+        assert_eq!(routes.progress(&task, &x).blockers, 1);
     }
 
     #[test]
     fn the_route_goes_round_the_walls_so_a_box_beside_a_row_blocks_nothing() {
         let task = three_rows();
         let mut routes = Routes::new(&task);
-        let stop = Stop::never();
         let mut x = task.start();
         // The goal object far to the east of the first gap: the straight line to the goal
         // crosses the east half of the first row, the route goes through the gap.
@@ -197,9 +197,9 @@ mod tests {
         }
         // Just north of the east half of the first row, on the straight line only.
         x.objects[index(&task, "box1")] = Vec2::new(1.05, -0.6);
-        let p = routes.progress(&task, &x, &stop);
+        let p = routes.progress(&task, &x);
         assert_eq!(p.blockers, 0, "{p:?}");
-        let route = routes.route(x.objects[cube], &stop).to_vec();
+        let route = routes.route(x.objects[cube]).to_vec();
         assert!(
             route.len() > 2,
             "the route bends through the gap: {route:?}"

@@ -55,7 +55,10 @@ impl Tree {
                 let (na, nb) = (&self.nodes[a], &self.nodes[b]);
                 na.score
                     .total_cmp(&nb.score)
-                    .then(nb.progress.cmp_rank(&na.progress))
+                    .then(match (na.progress, nb.progress) {
+                        (Some(pa), Some(pb)) => pb.cmp_rank(&pa),
+                        _ => std::cmp::Ordering::Equal,
+                    })
                     .then(b.cmp(&a))
             })
         } else {
