@@ -54,6 +54,48 @@ fn frame(center: Vec2, angle: f64) -> impl Fn(f64, f64) -> Vec2 {
     }
 }
 
+/// A room 1 m square inside (walls 0.2 m thick) in `frame`, with one door of width `door` in
+/// its east wall.
+fn room(frame: &impl Fn(f64, f64) -> Vec2, angle: f64, door: f64) -> Vec<Wall> {
+    let h = door / 2.0;
+    vec![
+        block(frame, angle, [-0.7, 0.7], [-0.7, -0.5]),
+        block(frame, angle, [-0.7, 0.7], [0.5, 0.7]),
+        block(frame, angle, [-0.7, -0.5], [-0.5, 0.5]),
+        block(frame, angle, [0.5, 0.7], [-0.5, -h]),
+        block(frame, angle, [0.5, 0.7], [h, 0.5]),
+    ]
+}
+
+/// Rnd+FPR on `p` ends in its first iteration, before any subproblem, with a reason saying
+/// `says`.
+fn ends_at_once_saying(p: Puzzle, says: &str) {
+    let mut s = ForwardSearch::new(p, Preset::RndFpr.config(), 0);
+    let events = s.step();
+    assert!(
+        events
+            .iter()
+            .any(|e| matches!(e, SearchEvent::Unsolvable { reason } if reason.contains(says))),
+        "{events:?}"
+    );
+    assert!(s.unsolvable().is_some());
+    assert_eq!(s.status(), &Status::Exhausted);
+    assert_eq!(s.counts().iterations, 1);
+    assert_eq!(s.counts().subproblems, 0);
+}
+
+/// Rnd+FPR solves `p` within 60 s with a plan the validator accepts.
+fn solved_with_a_valid_plan(p: &Puzzle, angle: f64) {
+    let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 0);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    match s.run(Some(deadline), |_| {}).clone() {
+        Status::Solved(plan) => {
+            subgoal::plan::validate(p, &plan).expect("valid");
+        }
+        other => panic!("angle {angle}: {other:?}"),
+    }
+}
+
 /// A pocket 0.32 m wide along +x from its mouth at x = 0 holds the goal region (0.02 m deep,
 /// starting `depth` m in). An agent (radius 0.2) reaches into the mouth until it meets the
 /// corners (0, ±0.16): x = -sqrt(0.2² - 0.16²) = -0.12, so the cube's face gets 0.08 m in and
@@ -99,14 +141,7 @@ fn a_room_whose_door_is_narrower_than_the_cube_is_walled_off() {
         let at = Vec2::new(rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3));
         let f = frame(at, angle);
         for (door, proven) in [(0.3, false), (0.3 - 4e-4, true)] {
-            let h = door / 2.0;
-            let walls = vec![
-                block(&f, angle, [-0.7, 0.7], [-0.7, -0.5]),
-                block(&f, angle, [-0.7, 0.7], [0.5, 0.7]),
-                block(&f, angle, [-0.7, -0.5], [-0.5, 0.5]),
-                block(&f, angle, [0.5, 0.7], [-0.5, -h]),
-                block(&f, angle, [0.5, 0.7], [h, 0.5]),
-            ];
+            let walls = room(&f, angle, door);
             let p = scene(
                 walls,
                 angle,
@@ -120,26 +155,10 @@ fn a_room_whose_door_is_narrower_than_the_cube_is_walled_off() {
                 "angle {angle}, door {door}: {r:?}"
             );
             if proven {
-                let mut s = ForwardSearch::new(p, Preset::RndFpr.config(), 0);
-                let events = s.step();
-                assert!(
-                    events.iter().any(|e| matches!(e, SearchEvent::Unsolvable { reason } if reason.contains("walled off"))),
-                    "{events:?}"
-                );
-                assert!(s.unsolvable().is_some());
-                assert_eq!(s.status(), &Status::Exhausted);
-                assert_eq!(s.counts().iterations, 1);
-                assert_eq!(s.counts().subproblems, 0);
+                ends_at_once_saying(p, "walled off");
             } else if k < 2 {
                 // The cube pushed in through the exact-width door.
-                let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 0);
-                let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
-                match s.run(Some(deadline), |_| {}).clone() {
-                    Status::Solved(plan) => {
-                        subgoal::plan::validate(&p, &plan).expect("valid");
-                    }
-                    other => panic!("angle {angle}: {other:?}"),
-                }
+                solved_with_a_valid_plan(&p, angle);
             }
         }
     }
@@ -156,14 +175,7 @@ fn a_cube_behind_a_door_narrower_than_the_agent_is_unreachable() {
         let at = Vec2::new(rng.random_range(-0.3..0.3), rng.random_range(-0.3..0.3));
         let f = frame(at, angle);
         for (door, proven) in [(0.4, false), (0.4 - 4e-4, true)] {
-            let h = door / 2.0;
-            let walls = vec![
-                block(&f, angle, [-0.7, 0.7], [-0.7, -0.5]),
-                block(&f, angle, [-0.7, 0.7], [0.5, 0.7]),
-                block(&f, angle, [-0.7, -0.5], [-0.5, 0.5]),
-                block(&f, angle, [0.5, 0.7], [-0.5, -h]),
-                block(&f, angle, [0.5, 0.7], [h, 0.5]),
-            ];
+            let walls = room(&f, angle, door);
             let p = scene(
                 walls,
                 angle,
@@ -177,24 +189,10 @@ fn a_cube_behind_a_door_narrower_than_the_agent_is_unreachable() {
                 "angle {angle}, door {door}: {r:?}"
             );
             if proven {
-                let mut s = ForwardSearch::new(p, Preset::RndFpr.config(), 0);
-                let events = s.step();
-                assert!(
-                    events.iter().any(|e| matches!(e, SearchEvent::Unsolvable { reason } if reason.contains("cannot get to 'cube'"))),
-                    "{events:?}"
-                );
-                assert_eq!(s.status(), &Status::Exhausted);
-                assert_eq!(s.counts().subproblems, 0);
+                ends_at_once_saying(p, "cannot get to 'cube'");
             } else if k < 2 {
                 // The agent walks in through the exact-width door and carries the cube.
-                let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 0);
-                let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
-                match s.run(Some(deadline), |_| {}).clone() {
-                    Status::Solved(plan) => {
-                        subgoal::plan::validate(&p, &plan).expect("valid");
-                    }
-                    other => panic!("angle {angle}: {other:?}"),
-                }
+                solved_with_a_valid_plan(&p, angle);
             }
         }
     }

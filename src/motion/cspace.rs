@@ -170,31 +170,22 @@ impl CSpace {
     /// a relaxation of every carry of `o`, so that what it cannot do, no carry can.
     pub fn object_among_walls(world: &World, o: usize, shrink: f64) -> Self {
         let object = world.object_shape(o);
-        let obstacles = world
-            .walls()
-            .enumerate()
-            .filter_map(|(i, (wall, c))| {
-                CObstacle::of(object, Vec2::ZERO, wall, c, Obstacle::Wall(i)).shrunk(shrink)
-            })
-            .collect();
         let grow = world.agent_shape().radius() + object.bounding_radius() + shrink;
         let [x0, x1, y0, y1] = world.limits();
-        Self::from_obstacles(obstacles, [x0 - grow, x1 + grow, y0 - grow, y1 + grow])
+        Self::from_obstacles(
+            walls_for(world, object, shrink),
+            [x0 - grow, x1 + grow, y0 - grow, y1 + grow],
+        )
     }
 
     /// The C-space of the free agent among the walls alone (every object out of the way),
     /// every C-obstacle shrunk by `shrink` meters, within the agent's limits: a relaxation of
     /// every motion of the agent, free or carrying.
     pub fn agent_among_walls(world: &World, shrink: f64) -> Self {
-        let agent = world.agent_shape();
-        let obstacles = world
-            .walls()
-            .enumerate()
-            .filter_map(|(i, (wall, c))| {
-                CObstacle::of(agent, Vec2::ZERO, wall, c, Obstacle::Wall(i)).shrunk(shrink)
-            })
-            .collect();
-        Self::from_obstacles(obstacles, world.limits())
+        Self::from_obstacles(
+            walls_for(world, world.agent_shape(), shrink),
+            world.limits(),
+        )
     }
 
     /// The C-obstacles.
@@ -262,4 +253,16 @@ impl CSpace {
             })
         })
     }
+}
+
+/// The walls' C-obstacles for `mover` alone (no offset), each shrunk by `shrink` meters (those
+/// thinner than that left out).
+fn walls_for(world: &World, mover: &Convex, shrink: f64) -> Vec<CObstacle> {
+    world
+        .walls()
+        .enumerate()
+        .filter_map(|(i, (wall, c))| {
+            CObstacle::of(mover, Vec2::ZERO, wall, c, Obstacle::Wall(i)).shrunk(shrink)
+        })
+        .collect()
 }

@@ -17,6 +17,7 @@
 //!
 //! [`COLLISION_TOLERANCE`]: crate::geometry::COLLISION_TOLERANCE
 
+mod boundary;
 mod hold;
 mod reach;
 mod walled;

@@ -10,18 +10,15 @@
 //! the regular 16-gon circumscribed about the disk of radius R (with one more tolerance of
 //! margin). From a start outside P, every path into C crosses the boundary of P at a free
 //! point, and the free parts of P's edges are intervals, each connected: one point per interval
-//! decides it, as in [`super::walled`]. The walls' C-obstacles are shrunk by the model's
+//! decides it ([`super::boundary`]). The walls' C-obstacles are shrunk by the model's
 //! tolerance first, so that a path the tolerance allows is never missed. A start inside P (or
 //! one the exact planner cannot decide from) proves nothing.
 
-use super::walled::free_intervals;
+use super::boundary::boundary_unreachable;
 use crate::geometry::{COLLISION_TOLERANCE, Vec2};
-use crate::motion::{CSpace, ExactConfig, ExactOutcome, Polygon, Roadmap, exact_path_in};
-use crate::stop::Stop;
+use crate::motion::{CSpace, Polygon, Roadmap};
 use crate::task::Task;
 
-/// Tangents the exact planner may expand per query before the proof gives up undecided.
-const EXPANSIONS: usize = 100_000;
 /// Sides of the polygon circumscribed about the rounding of C.
 const SIDES: usize = 16;
 
@@ -52,20 +49,5 @@ pub fn goal_object_unreachable(task: &Task) -> bool {
     if !map.point_free(start) {
         return false;
     }
-    let cfg = ExactConfig {
-        max_expansions: EXPANSIONS,
-    };
-    let stop = Stop::never();
-    let v = p.vertices();
-    for k in 0..v.len() {
-        let (a, b) = (v[k], v[(k + 1) % v.len()]);
-        for (l, r) in free_intervals(&cs, a, b) {
-            let m = a + (b - a) * ((l + r) / 2.0);
-            match exact_path_in(&map, &cs, start, m, &cfg, &stop) {
-                ExactOutcome::NoPath => {}
-                _ => return false,
-            }
-        }
-    }
-    true
+    boundary_unreachable(&cs, &map, start, p.vertices())
 }
