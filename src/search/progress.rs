@@ -56,6 +56,11 @@ impl Progress {
     }
 }
 
+/// The cache key of a goal-object position: its exact bits.
+fn key(p: Vec2) -> (u64, u64) {
+    (p.x.to_bits(), p.y.to_bits())
+}
+
 /// The goal object's routes among the walls, cached by its position.
 #[derive(Debug)]
 pub(super) struct Routes {
@@ -65,6 +70,8 @@ pub(super) struct Routes {
     /// grid over the region nearest the center when the center is not free.
     target: Vec2,
     cache: HashMap<(u64, u64), Vec<Vec2>>,
+    /// Every other object's C-obstacle for the goal object, with the object at the origin.
+    obstacles: Vec<(usize, CObstacle)>,
 }
 
 impl Routes {
@@ -87,11 +94,22 @@ impl Routes {
             .into_iter()
             .find(|p| map.point_free(*p))
             .unwrap_or(center);
+        let world = task.world();
+        let (g, moved) = (task.goal_object(), world.object_shape(task.goal_object()));
+        let obstacles = (0..task.puzzle().objects.len())
+            .filter(|&j| j != g)
+            .map(|j| {
+                let shape = world.object_shape(j);
+                let o = CObstacle::of(moved, Vec2::ZERO, shape, Vec2::ZERO, Obstacle::Object(j));
+                (j, o)
+            })
+            .collect();
         Self {
             cs,
             map,
             target,
             cache: HashMap::new(),
+            obstacles,
         }
     }
 
@@ -99,9 +117,8 @@ impl Routes {
     /// a stop, so that the cache holds only finished routes: [`ROUTE_EXPANSIONS`] bounds it.
     fn route(&mut self, from: Vec2) -> &[Vec2] {
         let stop = Stop::never();
-        let key = (from.x.to_bits(), from.y.to_bits());
         let (cs, map, target) = (&self.cs, &self.map, self.target);
-        self.cache.entry(key).or_insert_with(|| {
+        self.cache.entry(key(from)).or_insert_with(|| {
             let cfg = ExactConfig {
                 max_expansions: ROUTE_EXPANSIONS,
             };
@@ -120,23 +137,18 @@ impl Routes {
             // Nothing can block: no route needed.
             return Progress { blockers: 0, to_go };
         }
-        let route = self.route(x.objects[g]).to_vec();
-        let world = task.world();
-        let moved = world.object_shape(g);
-        let blockers = (0..x.objects.len())
-            .filter(|&j| j != g)
-            .filter(|&j| {
-                let o = CObstacle::of(
-                    moved,
-                    Vec2::ZERO,
-                    world.object_shape(j),
-                    x.objects[j],
-                    Obstacle::Object(j),
-                );
+        self.route(x.objects[g]);
+        let route = &self.cache[&key(x.objects[g])];
+        // Each obstacle's C-obstacle is built once at the origin and the route shifted to it.
+        let blockers = self
+            .obstacles
+            .iter()
+            .filter(|(j, o)| {
+                let at = x.objects[*j];
                 let keep = o.radius - COLLISION_TOLERANCE;
                 route
                     .windows(2)
-                    .any(|w| !o.core.segment_at_least(w[0], w[1], keep))
+                    .any(|w| !o.core.segment_at_least(w[0] - at, w[1] - at, keep))
             })
             .count() as u32;
         Progress { blockers, to_go }
