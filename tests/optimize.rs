@@ -66,6 +66,43 @@ fn optimized_plans_validate_and_are_never_worse() {
 }
 
 #[test]
+fn a_walk_round_the_wall_is_taken_out_by_relocating_a_carry() {
+    // At this seed the plan the remove and place passes leave puts the cube down where it
+    // closes the agent's short way to its next grasp, and the agent walks round the wall.
+    // Relocating that carry (a place a few centimetres off) opens the short way.
+    let p = load("wall-regrasp");
+    let seed = 4034299144133240846;
+    let mut search = ForwardSearch::new(p.clone(), SearchConfig::default(), seed);
+    let status = search
+        .run(Some(Instant::now() + Duration::from_secs(120)), |_| {})
+        .clone();
+    let Status::Solved(raw) = status else {
+        panic!("wall-regrasp is solved at seed {seed}: {status:?}")
+    };
+    let cfg = OptimizeConfig::with_sub(search.config().sub);
+    let without = optimize(
+        search.task(),
+        &raw,
+        &OptimizeConfig {
+            relocate: false,
+            ..cfg
+        },
+        seed,
+        None,
+    );
+    let with = optimize(search.task(), &raw, &cfg, seed, None);
+    assert_no_worse(&p, &raw, &without);
+    assert_no_worse(&p, &raw, &with);
+    assert!(with.optimized.carries <= without.optimized.carries);
+    assert!(
+        with.optimized.length < without.optimized.length - 0.5,
+        "relocating: {:?}, without: {:?}",
+        with.optimized,
+        without.optimized
+    );
+}
+
+#[test]
 fn a_carry_there_and_back_is_removed() {
     // The cube carried away and back to where it was, then to the goal: the first two carries
     // change nothing, and the optimizer keeps one carry.

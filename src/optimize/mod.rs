@@ -20,7 +20,10 @@
 //!    after it is planned again, both with the grasps of shortest straight-line bound, and the
 //!    rest realised as before. Where a carry ends decides where the agent stands and so which
 //!    way it can walk to the next grasp: in O-Room, a cube put down a few centimetres out of its
-//!    corner lets the agent step round it instead of walking round the ring;
+//!    corner lets the agent step round it instead of walking round the ring; and **relocate**
+//!    a carry whose next walk, or its own, is a detour: the object is put down in squares
+//!    around its place (found by the keyframe program, thin windows included), so that it no
+//!    longer closes the short way ([`relocate`]);
 //! 4. **regrasp**: choose, for every carry, the grasp (and for the goal object's last carry,
 //!    the place in the goal region) that makes the approach, the carry and the next approach
 //!    shortest. Changing one carry's grasp changes only where the agent stands after it, so
@@ -33,6 +36,7 @@
 //! the length never exceeds the input's.
 
 mod passes;
+pub mod relocate;
 pub mod skeleton;
 
 use std::time::{Duration, Instant};
@@ -58,6 +62,8 @@ pub struct OptimizeConfig {
     pub regrasp_candidates: usize,
     /// Rounds of the remove and merge passes at most (the regrasp pass runs once, after).
     pub rounds: usize,
+    /// Whether the place pass also relocates carries followed by a detour ([`relocate`]).
+    pub relocate: bool,
 }
 
 impl OptimizeConfig {
@@ -71,6 +77,7 @@ impl OptimizeConfig {
             regrasp_attempts: 8,
             regrasp_candidates: 6,
             rounds: 4,
+            relocate: true,
         }
     }
 }
@@ -255,7 +262,10 @@ pub fn optimize_until(
     for _ in 0..cfg.rounds {
         let removed = passes::remove(&mut opt);
         let merged = passes::merge(&mut opt) + passes::split(&mut opt);
-        let placed = passes::place(&mut opt);
+        let mut placed = passes::place(&mut opt);
+        if cfg.relocate {
+            placed += relocate::relocate(&mut opt);
+        }
         accepted[0] += removed;
         accepted[1] += merged;
         accepted[2] += placed;

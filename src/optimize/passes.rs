@@ -348,7 +348,7 @@ pub(super) fn place(opt: &mut Optimizer<'_>) -> usize {
 
 /// Carries of `object` from `state` to `place`, at most [`PLACE_GRASPS`] of them, by the
 /// grasps with the shortest straight-line bound (walk to the pick, carry) that plan.
-fn shortest_carries(
+pub(super) fn shortest_carries(
     opt: &mut Optimizer<'_>,
     state: &crate::state::State,
     object: usize,
