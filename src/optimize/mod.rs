@@ -45,8 +45,9 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::plan::{Plan, validate};
+use crate::state::State;
 use crate::stop::Stop;
-use crate::subproblem::{SubSolveConfig, SubStats, to_plan};
+use crate::subproblem::{PickPlace, SubSolveConfig, SubStats, to_plan};
 use crate::task::Task;
 use skeleton::Realised;
 
@@ -183,6 +184,34 @@ impl Optimizer<'_> {
             &mut self.stats,
         );
         candidate.is_some_and(|c| self.offer(c))
+    }
+
+    /// The best plan's skeleton, with the goal object's last carry free to end anywhere in the
+    /// goal region.
+    fn open_skeleton(&self) -> Vec<skeleton::Step> {
+        let mut steps = self.best.skeleton();
+        if let Some(last) = steps.last_mut()
+            && last.object == self.task.goal_object()
+        {
+            last.place = crate::keyframes::Place::InRegion(*self.task.goal());
+        }
+        steps
+    }
+
+    /// Replaces carries `k` and `k + 1` of the best plan by `first` and `second` (each a carry
+    /// and the configuration it ends in), realises `rest` after them and offers the result;
+    /// returns whether it was taken.
+    fn try_pair(
+        &mut self,
+        k: usize,
+        first: (PickPlace, State),
+        second: (PickPlace, State),
+        rest: &[skeleton::Step],
+    ) -> bool {
+        let mut prefix = self.best.prefix(k);
+        prefix.steps.extend([first.0, second.0]);
+        prefix.states.extend([first.1, second.1]);
+        self.try_after_from(prefix, rest)
     }
 
     /// Validates a candidate and takes it if it is better; returns whether it was taken.

@@ -390,13 +390,7 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
     }
     let n = trail.len();
     let tries = PLACE_TRIES.min(n);
-    let mut skeleton = opt.best.skeleton();
-    // The goal object's last carry may end anywhere in the goal region.
-    if let Some(last) = skeleton.last_mut()
-        && last.object == opt.task.goal_object()
-    {
-        last.place = Place::InRegion(*opt.task.goal());
-    }
+    let skeleton = opt.open_skeleton();
     let next = skeleton[k + 1];
     let state = opt.best.states[k].clone();
     // Denser near the carry's start: a carry cut short by a few centimetres often leaves the
@@ -413,10 +407,8 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
                 if opt.late() {
                     return false;
                 }
-                let mut prefix = opt.best.prefix(k);
-                prefix.steps.extend([pp.clone(), pp2]);
-                prefix.states.extend([after.clone(), after2]);
-                if opt.try_after_from(prefix, &skeleton[k + 2..]) {
+                let first = (pp.clone(), after.clone());
+                if opt.try_pair(k, first, (pp2, after2), &skeleton[k + 2..]) {
                     return true;
                 }
             }

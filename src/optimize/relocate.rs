@@ -115,13 +115,7 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
     }
     let state = opt.best.states[k].clone();
     let placed = opt.best.states[k + 1].objects[o];
-    let mut skeleton = opt.best.skeleton();
-    // The goal object's last carry may end anywhere in the goal region.
-    if let Some(last) = skeleton.last_mut()
-        && last.object == opt.task.goal_object()
-    {
-        last.place = Place::InRegion(*opt.task.goal());
-    }
+    let skeleton = opt.open_skeleton();
     let next = skeleton[k + 1];
     let current = local(&opt.best, k);
     for tile in tiles(&[placed], reach) {
@@ -138,14 +132,13 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
                 if opt.late() {
                     return false;
                 }
-                let mut prefix = opt.best.prefix(k);
-                prefix.steps.extend([pp.clone(), pp2]);
-                prefix.states.extend([after.clone(), after2]);
                 // The rest is realised only for a start that is shorter where it changed.
-                if local(&prefix, k) >= current - MIN_GAIN * reach {
+                let changed = [&pp, &pp2].map(|s| length(&s.approach) + length(&s.carry));
+                if changed.iter().sum::<f64>() >= current - MIN_GAIN * reach {
                     continue;
                 }
-                if opt.try_after_from(prefix, &skeleton[k + 2..]) {
+                let first = (pp.clone(), after.clone());
+                if opt.try_pair(k, first, (pp2, after2), &skeleton[k + 2..]) {
                     return true;
                 }
             }
