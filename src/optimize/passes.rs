@@ -380,6 +380,38 @@ pub(super) fn shortest_carries(
     out
 }
 
+/// Sides, in reaches, of the square around its place where the carry after a changed one may
+/// end instead, when it has no carry to the place itself (see [`next_carries`]).
+const NEXT_SQUARE: f64 = 2.0;
+
+/// Carries for skeleton step `next` from `state` (see [`shortest_carries`]); when there are
+/// none to its place and the place is a point, carries to anywhere in the square of
+/// [`NEXT_SQUARE`] reaches around it. A changed carry often leaves the object where no grasp
+/// reaches the next carry's exact place, while one a little off still serves: the steps after
+/// are realised again from wherever it ends, with any grasp where theirs no longer works.
+pub(super) fn next_carries(
+    opt: &mut Optimizer<'_>,
+    state: &crate::state::State,
+    next: Step,
+) -> Vec<(crate::subproblem::PickPlace, crate::state::State)> {
+    let found = shortest_carries(opt, state, next.object, next.place);
+    let Place::At(z) = next.place else {
+        return found;
+    };
+    if !found.is_empty() || opt.late() {
+        return found;
+    }
+    let world = opt.task.world();
+    let side = NEXT_SQUARE
+        * (world.object_shape(next.object).bounding_radius() + world.agent_shape().radius());
+    let square = crate::puzzle::GoalRegion {
+        center: z.into(),
+        size: [side, side],
+        angle: 0.0,
+    };
+    shortest_carries(opt, state, next.object, Place::InRegion(square))
+}
+
 /// [`place`] for carry `k`; whether a shorter plan was taken.
 fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
     let o = opt.best.steps[k].grasp.object;
@@ -403,7 +435,7 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
         }
         tried.push(i);
         for (pp, after) in shortest_carries(opt, &state, o, Place::At(trail[i])) {
-            for (pp2, after2) in shortest_carries(opt, &after, next.object, next.place) {
+            for (pp2, after2) in next_carries(opt, &after, next) {
                 if opt.late() {
                     return false;
                 }
@@ -415,4 +447,89 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
         }
     }
     false
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    use super::*;
+    use crate::optimize::{OptimizeConfig, Quality};
+    use crate::plan::{PLAN_FORMAT_VERSION, Plan};
+    use crate::puzzle::GoalRegion;
+    use crate::stop::Stop;
+    use crate::task::Task;
+
+    #[test]
+    fn a_next_carry_whose_place_no_grasp_reaches_ends_in_the_square_around_it() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("puzzles/free-cube.toml");
+        let task = Task::new(crate::puzzle::load(&path).expect("loads").puzzle);
+        let cfg = OptimizeConfig::default();
+        let start = task.start();
+        let none = Quality {
+            carries: 0,
+            length: 0.0,
+        };
+        let mut opt = Optimizer {
+            task: &task,
+            cfg: &cfg,
+            rng: ChaCha8Rng::seed_from_u64(1),
+            raw: none,
+            best: Realised {
+                steps: Vec::new(),
+                states: vec![start.clone()],
+            },
+            quality: none,
+            plan: Plan {
+                format: PLAN_FORMAT_VERSION,
+                puzzle: String::new(),
+                segments: Vec::new(),
+            },
+            stop: Stop::never(),
+            candidates: 0,
+            stats: Default::default(),
+        };
+        let cube = task.goal_object();
+        // 0.1 m into the south wall: the cube cannot stand there at all.
+        let z = Vec2::new(1.0, -1.95);
+        let step = Step {
+            object: cube,
+            place: Place::At(z),
+            grasp: None,
+        };
+        assert!(shortest_carries(&mut opt, &start, cube, Place::At(z)).is_empty());
+        let found = next_carries(&mut opt, &start, step);
+        assert!(!found.is_empty());
+        let world = task.world();
+        let side = NEXT_SQUARE
+            * (world.object_shape(cube).bounding_radius() + world.agent_shape().radius());
+        let square = GoalRegion {
+            center: z.into(),
+            size: [side, side],
+            angle: 0.0,
+        };
+        for (pp, after) in found {
+            let at = after.objects[cube];
+            assert!(square.contains(at.into()), "{at:?}");
+            assert!(crate::keyframes::object_fits(world, &after, cube, at));
+            assert_eq!(pp.carry.last().copied(), Some(after.agent));
+        }
+        // A place that can be reached is taken as it is.
+        let reachable = Vec2::new(0.5, -1.0);
+        let exact = next_carries(
+            &mut opt,
+            &start,
+            Step {
+                place: Place::At(reachable),
+                ..step
+            },
+        );
+        assert!(!exact.is_empty());
+        assert!(
+            exact
+                .iter()
+                .all(|(_, after)| (after.objects[cube] - reachable).length() < 1e-9)
+        );
+    }
 }

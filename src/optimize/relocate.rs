@@ -10,7 +10,7 @@
 //! sides in units of the object's reach (its bounding radius plus the agent's).
 
 use super::Optimizer;
-use super::passes::shortest_carries;
+use super::passes::{next_carries, shortest_carries};
 use super::skeleton::Realised;
 use crate::geometry::{Vec2, World};
 use crate::keyframes::Place;
@@ -128,7 +128,7 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
             if bound >= current - MIN_GAIN * reach {
                 continue;
             }
-            for (pp2, after2) in shortest_carries(opt, &after, next.object, next.place) {
+            for (pp2, after2) in next_carries(opt, &after, next) {
                 if opt.late() {
                     return false;
                 }
