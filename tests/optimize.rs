@@ -71,7 +71,7 @@ fn a_walk_round_the_wall_is_taken_out_by_relocating_a_carry() {
     // closes the agent's short way to its next grasp, and the agent walks round the wall.
     // Relocating that carry (a place a few centimetres off) opens the short way.
     let p = load("wall-regrasp");
-    let seed = 4034299144133240846;
+    let seed = 3067094964475826984;
     let mut search = ForwardSearch::new(p.clone(), SearchConfig::default(), seed);
     let status = search
         .run(Some(Instant::now() + Duration::from_secs(120)), |_| {})

@@ -158,6 +158,9 @@ struct Optimizer<'a> {
     stop: Stop,
     candidates: usize,
     stats: SubStats,
+    /// Fingerprints of the carries the relocate pass has tried without success (see
+    /// [`relocate`]): a later round skips them while what they start from is unchanged.
+    relocate_tried: std::collections::HashSet<u64>,
 }
 
 impl Optimizer<'_> {
@@ -286,6 +289,7 @@ pub fn optimize_until(
         stop: stop.clone(),
         candidates: 0,
         stats: SubStats::default(),
+        relocate_tried: Default::default(),
     };
     let mut accepted = [0usize; 4];
     for _ in 0..cfg.rounds {

@@ -489,6 +489,7 @@ mod tests {
             stop: Stop::never(),
             candidates: 0,
             stats: Default::default(),
+            relocate_tried: Default::default(),
         };
         let cube = task.goal_object();
         // 0.1 m into the south wall: the cube cannot stand there at all.

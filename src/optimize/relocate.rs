@@ -88,6 +88,19 @@ fn next_bound(world: &World, state: &State, object: usize, place: Place) -> f64 
     walk + carry
 }
 
+/// A hash of the positions in `states` (agent and objects, by their bits).
+fn fingerprint(states: &[State]) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    for s in states {
+        for p in std::iter::once(&s.agent).chain(&s.objects) {
+            p.x.to_bits().hash(&mut h);
+            p.y.to_bits().hash(&mut h);
+        }
+    }
+    h.finish()
+}
+
 /// Relocates carries whose walk, or the next carry's walk, is a detour (see the module docs);
 /// how many relocations were taken.
 pub(super) fn relocate(opt: &mut Optimizer<'_>) -> usize {
@@ -111,6 +124,12 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
         .iter()
         .any(|s| is_detour(&s.approach, reach));
     if !detour {
+        return false;
+    }
+    // What the candidates depend on: the configurations before, between and after the two
+    // carries. A carry tried in an earlier round from the same ones is not tried again.
+    let key = fingerprint(&opt.best.states[k..=k + 2]);
+    if !opt.relocate_tried.insert(key) {
         return false;
     }
     let state = opt.best.states[k].clone();
