@@ -36,6 +36,7 @@ fn spec(out: &Path, shard: Option<(u64, u64)>) -> BenchSpec {
         timeout: 30.0,
         optimize: true,
         improve: 0.0,
+        improve_rounds: None,
         threads: 2,
         seed: 11,
         shard,
@@ -92,6 +93,36 @@ fn an_interrupted_bench_resumes_without_rerunning_finished_runs() {
     assert_eq!((dedup.len(), dropped), (8, 0));
     // Nothing left to do.
     assert_eq!(bench::pending(&spec, &after).unwrap().0.len(), 0);
+}
+
+#[test]
+fn a_round_limit_makes_the_improved_runs_repeat() {
+    // Walled-goal's first plans take the long way round at some seeds, and restarts find
+    // shorter ones: with a round limit, two benches record the same improved plans.
+    let run = |name: &str| {
+        let out = tmp(name);
+        let spec = BenchSpec {
+            scenes: vec![load_scene(&own("walled-goal.toml"), &[]).unwrap()],
+            methods: parse_methods("rnd-fpr").unwrap(),
+            improve: 600.0,
+            improve_rounds: Some(3),
+            ..spec(&out, None)
+        };
+        let rs = bench::run_bench(&spec, |_| {}).unwrap();
+        let _ = std::fs::remove_dir_all(&out);
+        rs
+    };
+    let a = run("rounds-a");
+    assert_eq!(a.len(), 2);
+    for r in &a {
+        assert!(r.solved, "{r:?}");
+        assert_eq!(r.improve_rounds, 3, "{r:?}");
+        assert!(
+            r.length.unwrap() <= r.length_optimized.unwrap() + 1e-9,
+            "{r:?}"
+        );
+    }
+    assert_eq!(normalised(a), normalised(run("rounds-b")));
 }
 
 #[test]
@@ -445,4 +476,14 @@ fn bench_on_the_command_line_writes_its_reports() {
     ]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("rnd-xyz"));
+    // A round limit without an improvement budget is a mistake, not a silent no-op.
+    let bad = subgoal(&[
+        "bench",
+        "--improve-rounds",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--improve-rounds"));
 }

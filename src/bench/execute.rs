@@ -55,6 +55,8 @@ pub struct JobSettings {
     pub optimize: bool,
     /// Budget of the anytime improvement after the first plan, seconds (0: none).
     pub improve: f64,
+    /// Rounds of the anytime improvement at most (`None`: until its budget runs out).
+    pub improve_rounds: Option<usize>,
 }
 
 /// Runs one job to its end or its time budget, then, as `settings` say, the plan optimizer on
@@ -107,7 +109,7 @@ pub fn run_job(
                     job.seed,
                     start,
                 );
-                imp.run(Some(t), None, || false, |_| {});
+                imp.run(Some(t), settings.improve_rounds, || false, |_| {});
                 let s = validate(&scene.puzzle, imp.best()).map_err(invalid)?;
                 done = (s.carries, s.length);
                 (rounds, improvements) = (imp.rounds(), imp.improvements());

@@ -79,6 +79,10 @@ pub struct BenchSpec {
     pub optimize: bool,
     /// Budget of the anytime improvement after each solved run's first plan, seconds (0: none).
     pub improve: f64,
+    /// Rounds of the anytime improvement at most (`None`: as many as the budget allows). With
+    /// a limit the improved plans no longer depend on the machine's speed, as long as the
+    /// budget lets every round finish.
+    pub improve_rounds: Option<usize>,
     /// Runs executed at once (one per thread).
     pub threads: usize,
     pub seed: u64,
@@ -158,6 +162,7 @@ pub fn run_bench(
                 timeout: spec.timeout,
                 optimize: spec.optimize,
                 improve: spec.improve,
+                improve_rounds: spec.improve_rounds,
             };
             let result = run_job(&spec.scenes[job.scene], job, &settings, &machine);
             let mut st = state.lock().unwrap_or_else(|p| p.into_inner());

@@ -43,6 +43,10 @@ pub struct Args {
     /// seconds (the anytime improvement; 0: off). Not part of the run's time.
     #[arg(long, value_name = "S", default_value_t = 0.0)]
     improve: f64,
+    /// With --improve: stop the anytime improvement after N rounds, so that the improved plans
+    /// do not depend on the machine's speed (given a budget that lets the rounds finish).
+    #[arg(long, value_name = "N")]
+    improve_rounds: Option<usize>,
     /// Runs at once, one per thread. Default: the number of CPUs.
     #[arg(long)]
     jobs: Option<usize>,
@@ -155,6 +159,9 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             args.improve
         );
     }
+    if args.improve_rounds.is_some() && args.improve == 0.0 {
+        anyhow::bail!("--improve-rounds limits the anytime improvement: give --improve S too");
+    }
     let methods = parse_methods(&args.methods)?;
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     let scene_paths = if args.scenes.is_empty() {
@@ -187,6 +194,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
         timeout: args.timeout,
         optimize: !args.no_optimize,
         improve: args.improve,
+        improve_rounds: args.improve_rounds,
         threads,
         seed: args.seed,
         shard,
