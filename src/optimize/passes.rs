@@ -412,6 +412,29 @@ pub(super) fn next_carries(
     shortest_carries(opt, state, next.object, Place::InRegion(square))
 }
 
+/// Carry `k` of the best plan replaced by `first` (a carry and the configuration it ends in),
+/// then each carry for `next` from there ([`next_carries`]) that `keep` accepts (given both
+/// carries), and `rest` realised after them: offers each in turn, and returns whether one was
+/// taken.
+pub(super) fn try_then(
+    opt: &mut Optimizer<'_>,
+    k: usize,
+    first: (crate::subproblem::PickPlace, crate::state::State),
+    next: Step,
+    rest: &[Step],
+    keep: impl Fn(&crate::subproblem::PickPlace, &crate::subproblem::PickPlace) -> bool,
+) -> bool {
+    for second in next_carries(opt, &first.1, next) {
+        if opt.late() {
+            return false;
+        }
+        if keep(&first.0, &second.0) && opt.try_pair(k, first.clone(), second, rest) {
+            return true;
+        }
+    }
+    false
+}
+
 /// [`place`] for carry `k`; whether a shorter plan was taken.
 fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
     let o = opt.best.steps[k].grasp.object;
@@ -434,15 +457,9 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
             continue;
         }
         tried.push(i);
-        for (pp, after) in shortest_carries(opt, &state, o, Place::At(trail[i])) {
-            for (pp2, after2) in next_carries(opt, &after, next) {
-                if opt.late() {
-                    return false;
-                }
-                let first = (pp.clone(), after.clone());
-                if opt.try_pair(k, first, (pp2, after2), &skeleton[k + 2..]) {
-                    return true;
-                }
+        for first in shortest_carries(opt, &state, o, Place::At(trail[i])) {
+            if try_then(opt, k, first, next, &skeleton[k + 2..], |_, _| true) {
+                return true;
             }
         }
     }

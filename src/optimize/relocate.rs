@@ -10,13 +10,14 @@
 //! sides in units of the object's reach (its bounding radius plus the agent's).
 
 use super::Optimizer;
-use super::passes::{next_carries, shortest_carries};
+use super::passes::{shortest_carries, try_then};
 use super::skeleton::Realised;
 use crate::geometry::{Vec2, World};
 use crate::keyframes::Place;
 use crate::motion::length;
 use crate::puzzle::GoalRegion;
 use crate::state::State;
+use crate::subproblem::PickPlace;
 
 /// A walk counts as a detour when it is longer than this many times the straight line between
 /// its ends …
@@ -147,19 +148,13 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
             if bound >= current - MIN_GAIN * reach {
                 continue;
             }
-            for (pp2, after2) in next_carries(opt, &after, next) {
-                if opt.late() {
-                    return false;
-                }
-                // The rest is realised only for a start that is shorter where it changed.
-                let changed = [&pp, &pp2].map(|s| length(&s.approach) + length(&s.carry));
-                if changed.iter().sum::<f64>() >= current - MIN_GAIN * reach {
-                    continue;
-                }
-                let first = (pp.clone(), after.clone());
-                if opt.try_pair(k, first, (pp2, after2), &skeleton[k + 2..]) {
-                    return true;
-                }
+            // The rest is realised only for a start that is shorter where it changed.
+            let gains = |a: &PickPlace, b: &PickPlace| {
+                let changed = [a, b].map(|s| length(&s.approach) + length(&s.carry));
+                changed.iter().sum::<f64>() < current - MIN_GAIN * reach
+            };
+            if try_then(opt, k, (pp, after), next, &skeleton[k + 2..], gains) {
+                return true;
             }
         }
     }
