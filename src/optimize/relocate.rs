@@ -6,8 +6,8 @@
 //! itself closes the short way, or the grasp was chosen on the far side of it), a place a few
 //! centimetres off, or a grasp from the near side with a place nearby, often opens the short
 //! way. The place pass ([`super::passes::place`]) only tries points the object passed; this
-//! pass tries squares around where the object was picked and around where it was put down, of
-//! sides in units of the object's reach (its bounding radius plus the agent's).
+//! pass tries squares around where the object was put down, of sides in units of the object's
+//! reach (its bounding radius plus the agent's), with any grasp.
 
 use super::Optimizer;
 use super::passes::{shortest_carries, try_then};
@@ -44,7 +44,8 @@ fn is_detour(path: &[Vec2], reach: f64) -> bool {
 /// The squares (axis-aligned regions) tiling the neighbourhoods of `centers`, the small tiles
 /// first. A place is searched inside a square rather than at a point: the keyframe program then
 /// moves the place too, and a thin window of places (an object that must be put down touching a
-/// wall for the agent to fit beside it) is found from the square's outlines.
+/// wall for the agent to fit beside it) is found from the outlines of the object's C-obstacles
+/// inside the square (the keyframe program's fallback).
 fn tiles(centers: &[Vec2], reach: f64) -> Vec<GoalRegion> {
     let mut out = Vec::new();
     for side in TILE_SIDES.map(|s| s * reach) {
