@@ -100,6 +100,12 @@ impl World {
         &self.objects[i]
     }
 
+    /// Object `i`'s reach, meters: its bounding radius plus the agent's radius, the farthest the
+    /// agent's center can be from the object's while the two touch.
+    pub fn reach(&self, i: usize) -> f64 {
+        self.object_shape(i).bounding_radius() + self.agent_shape().radius()
+    }
+
     /// The walls' shapes and centers.
     pub fn walls(&self) -> impl Iterator<Item = (&Convex, Vec2)> {
         self.walls.iter().zip(self.wall_centers.iter().copied())

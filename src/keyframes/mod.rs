@@ -356,7 +356,7 @@ pub fn keyframes(
 ) -> (Vec<Keyframes>, KeyframeStats) {
     let prob = Problem::new(world, state, object, place);
     let c = state.objects[object];
-    let reach = world.agent_shape().radius() + world.object_shape(object).bounding_radius();
+    let reach = world.reach(object);
     let faces = face_grasps(world, object, c);
     let first_face = if faces.is_empty() {
         0

@@ -401,9 +401,7 @@ pub(super) fn next_carries(
     if !found.is_empty() || opt.late() {
         return found;
     }
-    let world = opt.task.world();
-    let side = NEXT_SQUARE
-        * (world.object_shape(next.object).bounding_radius() + world.agent_shape().radius());
+    let side = NEXT_SQUARE * opt.task.world().reach(next.object);
     let square = crate::puzzle::GoalRegion {
         center: z.into(),
         size: [side, side],
@@ -520,8 +518,7 @@ mod tests {
         let found = next_carries(&mut opt, &start, step);
         assert!(!found.is_empty());
         let world = task.world();
-        let side = NEXT_SQUARE
-            * (world.object_shape(cube).bounding_radius() + world.agent_shape().radius());
+        let side = NEXT_SQUARE * world.reach(cube);
         let square = GoalRegion {
             center: z.into(),
             size: [side, side],

@@ -68,17 +68,19 @@ fn tiles(centers: &[Vec2], reach: f64) -> Vec<GoalRegion> {
 /// The length of the walk to carry `k`, carry `k` itself, the walk to carry `k + 1` and carry
 /// `k + 1`, meters: what relocating carry `k` changes before the rest is realised again.
 fn local(r: &Realised, k: usize) -> f64 {
-    r.steps[k..=k + 1]
-        .iter()
-        .map(|s| length(&s.approach) + length(&s.carry))
-        .sum()
+    r.steps[k..=k + 1].iter().map(walked).sum()
+}
+
+/// The length of a carry's walk and of the carry itself, meters.
+fn walked(s: &PickPlace) -> f64 {
+    length(&s.approach) + length(&s.carry)
 }
 
 /// A lower bound, meters, on the walk to and the carry of `object` from `state` to `place`:
 /// the agent must come within the object's reach, and the object must get to the place.
 fn next_bound(world: &World, state: &State, object: usize, place: Place) -> f64 {
     let at = state.objects[object];
-    let reach = world.object_shape(object).bounding_radius() + world.agent_shape().radius();
+    let reach = world.reach(object);
     let walk = ((state.agent - at).length() - reach).max(0.0);
     let carry = match place {
         Place::At(z) => (z - at).length(),
@@ -120,8 +122,7 @@ pub(super) fn relocate(opt: &mut Optimizer<'_>) -> usize {
 /// [`relocate`] for carry `k` (which has a carry after it); whether a shorter plan was taken.
 fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
     let o = opt.best.steps[k].grasp.object;
-    let world = opt.task.world();
-    let reach = world.object_shape(o).bounding_radius() + world.agent_shape().radius();
+    let reach = opt.task.world().reach(o);
     let detour = opt.best.steps[k..=k + 1]
         .iter()
         .any(|s| is_detour(&s.approach, reach));
@@ -143,17 +144,13 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
         let found = shortest_carries(opt, &state, o, Place::InRegion(tile));
         for (pp, after) in found {
             // Straight lines bound the next carry from below: plan it only if that can gain.
-            let bound = length(&pp.approach)
-                + length(&pp.carry)
-                + next_bound(opt.task.world(), &after, next.object, next.place);
+            let bound = walked(&pp) + next_bound(opt.task.world(), &after, next.object, next.place);
             if bound >= current - MIN_GAIN * reach {
                 continue;
             }
             // The rest is realised only for a start that is shorter where it changed.
-            let gains = |a: &PickPlace, b: &PickPlace| {
-                let changed = [a, b].map(|s| length(&s.approach) + length(&s.carry));
-                changed.iter().sum::<f64>() < current - MIN_GAIN * reach
-            };
+            let gains =
+                |a: &PickPlace, b: &PickPlace| walked(a) + walked(b) < current - MIN_GAIN * reach;
             if try_then(opt, k, (pp, after), next, &skeleton[k + 2..], gains) {
                 return true;
             }

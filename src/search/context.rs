@@ -43,7 +43,7 @@ impl Context {
         let c = x.objects[o];
         // The object's center, or the nearest free point around it when the agent does not fit
         // there (an object in a tight corner).
-        let reach = world.object_shape(o).bounding_radius() + world.agent_shape().radius();
+        let reach = world.reach(o);
         let target = std::iter::once(c)
             .chain(
                 (1..=4)
