@@ -595,6 +595,7 @@ mod tests {
             width: 2,
             height: 2,
             density: vec![1.0; 4],
+            points: vec![crate::geometry::Vec2::ZERO; 4],
         });
         let proposal = |object| Proposal {
             object,

@@ -41,6 +41,47 @@ impl CObstacle {
         }
     }
 
+    /// The point of this C-obstacle's outline nearest to `p` (`p` inside or outside): the nearest
+    /// point of the core's boundary, then `radius` outward from it (away from `p` when `p` is
+    /// inside the core, along the edge's outward normal when `p` is on the boundary).
+    pub fn nearest_outline_point(&self, p: Vec2) -> Vec2 {
+        let v = self.core.vertices();
+        let mut best = (f64::INFINITY, p, Vec2::X);
+        let n = v.len();
+        if n == 0 {
+            return p;
+        }
+        for i in 0..n {
+            let (a, b) = (v[i], v[(i + 1) % n]);
+            let e = b - a;
+            let t = if e.length_squared() > 0.0 {
+                ((p - a).dot(e) / e.length_squared()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let q = a + e * t;
+            let d = (p - q).length();
+            if d < best.0 {
+                let normal = if e.length() > 1e-12 {
+                    Vec2::new(e.y, -e.x) / e.length()
+                } else {
+                    Vec2::X
+                };
+                best = (d, q, normal);
+            }
+        }
+        let (d, q, normal) = best;
+        let inside = self.core.signed_distance(p) < 0.0;
+        let dir = if d < 1e-12 {
+            normal
+        } else if inside {
+            (q - p) / d
+        } else {
+            (p - q) / d
+        };
+        q + dir * self.radius
+    }
+
     /// This C-obstacle shrunk by `d` meters (its radius first, then its core); `None` when it
     /// is thinner than that and vanishes.
     pub fn shrunk(&self, d: f64) -> Option<Self> {

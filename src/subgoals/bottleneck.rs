@@ -1,7 +1,10 @@
 //! Btl: bottleneck subgoals from the "paths density" of a rasterised grid graph.
 //!
-//! The scene is rasterised into cells; a cell is a vertex when the object fits at its center,
-//! and neighbouring vertices are joined when the object can move between them. Shortest paths
+//! The scene is rasterised into cells; a cell is a vertex when the object fits at its center, or
+//! else at a point of the cell on the outline of one of its C-obstacles (the nearest to the
+//! center: see [`snap`]), so that a passage exactly as wide as the object, at any angle and
+//! offset, still has vertices along it. Neighbouring vertices are joined when the object can
+//! move between them. Shortest paths
 //! run from the vertices in a small area around the object to all others; the paths density of
 //! a vertex is the number of those paths passing through it divided by the number of vertices.
 //! Narrow passages that many paths must cross get the highest density.
@@ -10,8 +13,9 @@ use std::collections::BinaryHeap;
 
 use rand::Rng;
 
-use crate::geometry::Vec2;
+use crate::geometry::{COLLISION_TOLERANCE, Grasp, Mover, Vec2};
 use crate::keyframes::object_fits;
+use crate::motion::{CObstacle, CSpace, ExactConfig, ExactOutcome, Roadmap, exact_path_in, length};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::task::Task;
@@ -31,6 +35,9 @@ pub struct DensityGrid {
     pub height: usize,
     /// Row-major, `width * height`; 0 where the object does not fit.
     pub density: Vec<f64>,
+    /// Row-major, `width * height`: each cell's vertex, where the object fits (the cell's center
+    /// when it fits there), meters; the center where the cell has no vertex (density 0).
+    pub points: Vec<Vec2>,
 }
 
 impl DensityGrid {
@@ -61,7 +68,12 @@ impl DensityGrid {
                 t -= w.1;
             }
             let (idx, _) = weights.swap_remove(pick);
-            out.push(self.center(idx % self.width, idx / self.width));
+            out.push(
+                self.points
+                    .get(idx)
+                    .copied()
+                    .unwrap_or_else(|| self.center(idx % self.width, idx / self.width)),
+            );
         }
         out
     }
@@ -101,12 +113,56 @@ pub fn paths_density(
     let origin = Vec2::new(x0 + cell / 2.0, y0 + cell / 2.0);
     let n = width * height;
     let at = |k: usize| origin + Vec2::new((k % width) as f64, (k / width) as f64) * cell;
-    let fits: Vec<bool> = (0..n)
-        .map(|k| !poll.stopped() && object_fits(world, state, object, at(k)))
+    let cs = object_cobstacles(task, state, object);
+    let points: Vec<Option<Vec2>> = (0..n)
+        .map(|k| {
+            if poll.stopped() {
+                None
+            } else if object_fits(world, state, object, at(k)) {
+                Some(at(k))
+            } else {
+                snap(&cs, at(k), cell / 2.0).filter(|&p| object_fits(world, state, object, p))
+            }
+        })
         .collect();
-    // Moving between neighbours: both ends and the midpoint fit.
-    let step_ok = |a: usize, b: usize| {
-        fits[a] && fits[b] && object_fits(world, state, object, (at(a) + at(b)) / 2.0)
+    let fits: Vec<bool> = points.iter().map(Option::is_some).collect();
+    let point = |k: usize| points[k].unwrap_or_else(|| at(k));
+    let snapped = |k: usize| points[k].is_some_and(|p| p != at(k));
+    // A snapped vertex lies in a passage with no room to spare, where a straight step to a
+    // neighbour often leaves it: those steps are the exact planner's shortest path in the
+    // object's C-space instead, when it is short.
+    let space = CSpace::from_obstacles(cs, world.limits());
+    let map = std::cell::OnceCell::new();
+    let exact = ExactConfig {
+        max_expansions: STEP_EXPANSIONS,
+    };
+    // Moving between neighbours: both ends and the midpoint fit, or (next to a snapped vertex)
+    // a short exact path; the cost, in cells.
+    let step = |a: usize, b: usize, straight: f64| -> Option<f64> {
+        if !(fits[a] && fits[b]) {
+            return None;
+        }
+        let (pa, pb) = (point(a), point(b));
+        if object_fits(world, state, object, (pa + pb) / 2.0) {
+            return Some(if snapped(a) || snapped(b) {
+                (pb - pa).length() / cell
+            } else {
+                straight
+            });
+        }
+        if !(snapped(a) || snapped(b)) {
+            return None;
+        }
+        if space.segment_free(pa, pb) {
+            return Some((pb - pa).length() / cell);
+        }
+        let map = map.get_or_init(|| Roadmap::new(&space));
+        match exact_path_in(map, &space, pa, pb, &exact, &Stop::never()) {
+            ExactOutcome::Found(path) if length(&path) <= STEP_DETOUR * (pb - pa).length() => {
+                Some(length(&path) / cell)
+            }
+            _ => None,
+        }
     };
     let neighbours = |k: usize| {
         let (i, j) = ((k % width) as i64, (k / width) as i64);
@@ -129,18 +185,20 @@ pub fn paths_density(
         if fits[k] && !poll.stopped() {
             *list = neighbours(k)
                 .into_iter()
-                .filter(|&(m, _)| step_ok(k, m))
+                .filter_map(|(m, c)| step(k, m, c).map(|c| (m, c)))
                 .collect();
         }
     }
     let here = state.objects[object];
     let mut sources: Vec<usize> = (0..n)
-        .filter(|&k| fits[k] && (at(k) - here).length() <= source_radius)
+        .filter(|&k| fits[k] && (point(k) - here).length() <= source_radius)
         .collect();
     if sources.is_empty()
-        && let Some(k) = (0..n)
-            .filter(|&k| fits[k])
-            .min_by(|&a, &b| (at(a) - here).length().total_cmp(&(at(b) - here).length()))
+        && let Some(k) = (0..n).filter(|&k| fits[k]).min_by(|&a, &b| {
+            (point(a) - here)
+                .length()
+                .total_cmp(&(point(b) - here).length())
+        })
     {
         sources.push(k);
     }
@@ -182,5 +240,147 @@ pub fn paths_density(
         width,
         height,
         density,
+        points: (0..n).map(point).collect(),
+    }
+}
+
+/// Expansions of the exact planner for one step next to a snapped vertex.
+const STEP_EXPANSIONS: usize = 2_000;
+/// A step next to a snapped vertex counts only if its exact path is at most this many times the
+/// straight distance: a neighbour, not a way round.
+const STEP_DETOUR: f64 = 1.5;
+
+/// Projections onto a C-obstacle's outline tried per cell before giving up (a point between two
+/// or three outlines needs one each).
+const SNAP_STEPS: usize = 4;
+
+/// The C-obstacles of `object` alone (no agent) among the walls and the other objects of
+/// `state`.
+fn object_cobstacles(task: &Task, state: &State, object: usize) -> Vec<CObstacle> {
+    let world = task.world();
+    let shape = world.object_shape(object);
+    let mover = Mover::Carry(Grasp {
+        object,
+        offset: Vec2::ZERO,
+    });
+    world
+        .obstacles(&state.objects, mover)
+        .map(|(id, o, at)| CObstacle::of(shape, Vec2::ZERO, o, at, id))
+        .collect()
+}
+
+/// A point within `half` meters (in x and in y) of `center` that is inside none of `cs`, found
+/// by projecting onto the outline of the deepest C-obstacle it is in, up to [`SNAP_STEPS`]
+/// times; `None` when that leaves the cell or does not get free. A passage exactly as wide as
+/// the object is a line of such points: a cell it crosses, with its center in a wall, snaps to
+/// it.
+fn snap(cs: &[CObstacle], center: Vec2, half: f64) -> Option<Vec2> {
+    let mut p = center;
+    for step in 0..=SNAP_STEPS {
+        let deepest = cs
+            .iter()
+            .map(|c| (c.core.signed_distance(p) - c.radius, c))
+            .filter(|(d, _)| *d < -COLLISION_TOLERANCE / 10.0)
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let Some((depth, c)) = deepest else {
+            let d = p - center;
+            return (d.x.abs() <= half && d.y.abs() <= half).then_some(p);
+        };
+        // From the center, an outline farther than the cell's corners is outside the cell.
+        if step == 0 && -depth > half * std::f64::consts::SQRT_2 {
+            return None;
+        }
+        p = c.nearest_outline_point(p);
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::RoundedBox;
+    use crate::puzzle::{Puzzle, Wall};
+
+    /// `p` in the frame turned by `angle` radians (and shifted by nothing): world coordinates.
+    fn turned(p: [f64; 2], angle: f64) -> [f64; 2] {
+        let (s, c) = angle.sin_cos();
+        [c * p[0] - s * p[1], s * p[0] + c * p[1]]
+    }
+
+    /// The free cube's arena split by a wall 0.1 m thick with a slot exactly as wide as the cube
+    /// (0.3 m, zero clearance) at `offset` meters along it, the wall and the cube turned by
+    /// `angle`; the cube starts below the wall.
+    fn slotted(angle: f64, offset: f64) -> Puzzle {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("puzzles/free-cube.toml");
+        let mut p = crate::puzzle::load(&path).expect("loads").puzzle;
+        let color = p.walls[0].color;
+        let (lo, hi) = (offset - 0.15, offset + 0.15);
+        for (name, from, to) in [("left", -3.0, lo), ("right", hi, 3.0)] {
+            p.walls.push(Wall {
+                name: name.into(),
+                shape: RoundedBox {
+                    center: turned([(from + to) / 2.0, 0.0], angle),
+                    size: [to - from, 0.1],
+                    radius: 0.02,
+                    angle,
+                },
+                color,
+            });
+        }
+        let cube = &mut p.objects[0];
+        cube.shape.center = turned([0.6, -1.0], angle);
+        cube.shape.angle = angle;
+        p
+    }
+
+    #[test]
+    fn a_slot_exactly_as_wide_as_the_object_off_the_grid_has_vertices_and_is_the_bottleneck() {
+        for (angle, offset) in [(17f64.to_radians(), 0.0137), (30f64.to_radians(), -0.2213)] {
+            let task = Task::new(slotted(angle, offset));
+            let state = task.start();
+            let cube = task.goal_object();
+            let d = paths_density(&task, &state, cube, 0.1, 0.2, &Stop::never());
+            // In the slot's own frame.
+            let local = |p: Vec2| Vec2::from(turned(p.to_array(), -angle));
+            // On the slot's center line, well inside the cube's C-obstacle band (0.2 m either
+            // side of the wall's center line, less the 0.04 m rounding at its mouths).
+            let in_slot = |p: Vec2| {
+                let q = local(p);
+                (q.x - offset).abs() < 1e-3 && q.y.abs() <= 0.15
+            };
+            let world = task.world();
+            let mut slot_vertices = 0;
+            for (k, (&v, &p)) in d.density.iter().zip(&d.points).enumerate() {
+                if v > 0.0 {
+                    assert!(object_fits(world, &state, cube, p), "{p:?} does not fit");
+                    let c = d.center(k % d.width, k / d.width);
+                    let off = p - c;
+                    assert!(off.x.abs() <= 0.05 + 1e-12 && off.y.abs() <= 0.05 + 1e-12);
+                    slot_vertices += usize::from(in_slot(p));
+                }
+            }
+            assert!(slot_vertices >= 1, "angle {angle}: no vertex in the slot");
+            // Every path from the cube to the far side crosses the slot: its vertices carry
+            // nearly the highest density (the vertices on the way to its mouth carry as much).
+            let max = d.density.iter().copied().fold(0.0, f64::max);
+            let slot = d
+                .density
+                .iter()
+                .zip(&d.points)
+                .filter(|(_, p)| in_slot(**p))
+                .map(|(v, _)| *v)
+                .fold(0.0, f64::max);
+            assert!(
+                slot >= 0.9 * max && max > 0.0,
+                "angle {angle}: slot density {slot}, highest {max}"
+            );
+            // Vertices beyond the wall are reached through it.
+            assert!(
+                d.density
+                    .iter()
+                    .zip(&d.points)
+                    .any(|(&v, &p)| v > 0.0 && local(p).y > 0.3)
+            );
+        }
     }
 }
