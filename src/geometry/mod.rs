@@ -13,7 +13,7 @@ mod world;
 
 pub use outline::{Piece, rounded_outline};
 pub use rounded_box::{RoundedBox, rotated_aabb};
-pub use segment::{point_segment_distance, point_segment_distance_sq};
+pub use segment::{nearest_on_segment, point_segment_distance, point_segment_distance_sq};
 pub use shape::{Convex, SignedDistance};
 pub use sweep::{LOCATE, SweepMinimum, part_minimum};
 pub use world::{Clearance, Grasp, Mover, Obstacle, World};

@@ -5,6 +5,11 @@ use super::Vec2;
 /// Squared distance from `p` to the segment `a`-`b` (square meters); a degenerate segment is its
 /// point.
 pub fn point_segment_distance_sq(p: Vec2, a: Vec2, b: Vec2) -> f64 {
+    (nearest_on_segment(p, a, b) - p).length_squared()
+}
+
+/// The point of the segment `a`-`b` nearest to `p`; a degenerate segment is its point.
+pub fn nearest_on_segment(p: Vec2, a: Vec2, b: Vec2) -> Vec2 {
     let ab = b - a;
     let len2 = ab.length_squared();
     let t = if len2 > 0.0 {
@@ -12,7 +17,7 @@ pub fn point_segment_distance_sq(p: Vec2, a: Vec2, b: Vec2) -> f64 {
     } else {
         0.0
     };
-    (a + ab * t - p).length_squared()
+    a + ab * t
 }
 
 /// Distance from `p` to the segment `a`-`b`, meters.

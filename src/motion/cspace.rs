@@ -7,7 +7,9 @@
 //! clearance 0, which a planner can follow.
 
 use super::polygon::Polygon;
-use crate::geometry::{COLLISION_TOLERANCE, Convex, Mover, Obstacle, Vec2, World};
+use crate::geometry::{
+    COLLISION_TOLERANCE, Convex, Grasp, Mover, Obstacle, Vec2, World, nearest_on_segment,
+};
 
 /// Penetration the planners allow themselves (meters): half the model's tolerance, so that every
 /// path they return passes the validator with room for rounding.
@@ -53,15 +55,10 @@ impl CObstacle {
         }
         for i in 0..n {
             let (a, b) = (v[i], v[(i + 1) % n]);
-            let e = b - a;
-            let t = if e.length_squared() > 0.0 {
-                ((p - a).dot(e) / e.length_squared()).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let q = a + e * t;
+            let q = nearest_on_segment(p, a, b);
             let d = (p - q).length();
             if d < best.0 {
+                let e = b - a;
                 let normal = if e.length() > 1e-12 {
                     Vec2::new(e.y, -e.x) / e.length()
                 } else {
@@ -219,6 +216,21 @@ impl CSpace {
         )
     }
 
+    /// The C-space of object `o` moved alone (no agent) among the walls and the other objects at
+    /// `objects`, within the agent's limits.
+    pub fn object_alone(world: &World, objects: &[Vec2], o: usize) -> Self {
+        let shape = world.object_shape(o);
+        let mover = Mover::Carry(Grasp {
+            object: o,
+            offset: Vec2::ZERO,
+        });
+        let obstacles = world
+            .obstacles(objects, mover)
+            .map(|(id, s, at)| CObstacle::of(shape, Vec2::ZERO, s, at, id))
+            .collect();
+        Self::from_obstacles(obstacles, world.limits())
+    }
+
     /// The C-space of the free agent among the walls alone (every object out of the way),
     /// every C-obstacle shrunk by `shrink` meters, within the agent's limits: a relaxation of
     /// every motion of the agent, free or carrying.
@@ -259,12 +271,21 @@ impl CSpace {
     /// Clearance of position `p`: the signed distance of the mover to the nearest obstacle, capped
     /// at [`REACH`], with what is nearest. Limits not included.
     pub fn clearance(&self, p: Vec2) -> (f64, Option<Obstacle>) {
-        let mut best = (REACH, None);
+        match self.nearest(p) {
+            Some((d, o)) if d < REACH => (d, Some(o.obstacle)),
+            _ => (REACH, None),
+        }
+    }
+
+    /// The C-obstacle nearest to `p` among those within [`REACH`] of its bucket (when `p` is
+    /// inside some, the deepest), with the mover's signed distance to it; the first of equals.
+    pub fn nearest(&self, p: Vec2) -> Option<(f64, &CObstacle)> {
+        let mut best: Option<(f64, &CObstacle)> = None;
         for &i in self.near(p) {
             let o = &self.obstacles[i as usize];
             let d = o.core.signed_distance(p) - o.radius;
-            if d < best.0 {
-                best = (d, Some(o.obstacle));
+            if best.is_none_or(|(b, _)| d < b) {
+                best = Some((d, o));
             }
         }
         best

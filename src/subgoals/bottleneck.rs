@@ -13,9 +13,9 @@ use std::collections::BinaryHeap;
 
 use rand::Rng;
 
-use crate::geometry::{COLLISION_TOLERANCE, Grasp, Mover, Vec2};
+use crate::geometry::{COLLISION_TOLERANCE, Vec2};
 use crate::keyframes::object_fits;
-use crate::motion::{CObstacle, CSpace, ExactConfig, ExactOutcome, Roadmap, exact_path_in, length};
+use crate::motion::{CSpace, ExactConfig, ExactOutcome, Roadmap, exact_path_in, length};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::task::Task;
@@ -113,7 +113,7 @@ pub fn paths_density(
     let origin = Vec2::new(x0 + cell / 2.0, y0 + cell / 2.0);
     let n = width * height;
     let at = |k: usize| origin + Vec2::new((k % width) as f64, (k / width) as f64) * cell;
-    let cs = object_cobstacles(task, state, object);
+    let space = CSpace::object_alone(world, &state.objects, object);
     let points: Vec<Option<Vec2>> = (0..n)
         .map(|k| {
             if poll.stopped() {
@@ -121,7 +121,7 @@ pub fn paths_density(
             } else if object_fits(world, state, object, at(k)) {
                 Some(at(k))
             } else {
-                snap(&cs, at(k), cell / 2.0).filter(|&p| object_fits(world, state, object, p))
+                snap(&space, at(k), cell / 2.0).filter(|&p| object_fits(world, state, object, p))
             }
         })
         .collect();
@@ -131,7 +131,6 @@ pub fn paths_density(
     // A snapped vertex lies in a passage with no room to spare, where a straight step to a
     // neighbour often leaves it: those steps are the exact planner's shortest path in the
     // object's C-space instead, when it is short.
-    let space = CSpace::from_obstacles(cs, world.limits());
     let map = std::cell::OnceCell::new();
     let exact = ExactConfig {
         max_expansions: STEP_EXPANSIONS,
@@ -254,34 +253,17 @@ const STEP_DETOUR: f64 = 1.5;
 /// or three outlines needs one each).
 const SNAP_STEPS: usize = 4;
 
-/// The C-obstacles of `object` alone (no agent) among the walls and the other objects of
-/// `state`.
-fn object_cobstacles(task: &Task, state: &State, object: usize) -> Vec<CObstacle> {
-    let world = task.world();
-    let shape = world.object_shape(object);
-    let mover = Mover::Carry(Grasp {
-        object,
-        offset: Vec2::ZERO,
-    });
-    world
-        .obstacles(&state.objects, mover)
-        .map(|(id, o, at)| CObstacle::of(shape, Vec2::ZERO, o, at, id))
-        .collect()
-}
-
-/// A point within `half` meters (in x and in y) of `center` that is inside none of `cs`, found
-/// by projecting onto the outline of the deepest C-obstacle it is in, up to [`SNAP_STEPS`]
-/// times; `None` when that leaves the cell or does not get free. A passage exactly as wide as
-/// the object is a line of such points: a cell it crosses, with its center in a wall, snaps to
-/// it.
-fn snap(cs: &[CObstacle], center: Vec2, half: f64) -> Option<Vec2> {
+/// A point within `half` meters (in x and in y) of `center` that is inside no C-obstacle of
+/// `space`, found by projecting onto the outline of the deepest C-obstacle it is in, up to
+/// [`SNAP_STEPS`] times; `None` when that leaves the cell or does not get free. A passage exactly
+/// as wide as the object is a line of such points: a cell it crosses, with its center in a wall,
+/// snaps to it.
+fn snap(space: &CSpace, center: Vec2, half: f64) -> Option<Vec2> {
     let mut p = center;
     for step in 0..=SNAP_STEPS {
-        let deepest = cs
-            .iter()
-            .map(|c| (c.core.signed_distance(p) - c.radius, c))
-            .filter(|(d, _)| *d < -COLLISION_TOLERANCE / 10.0)
-            .min_by(|a, b| a.0.total_cmp(&b.0));
+        let deepest = space
+            .nearest(p)
+            .filter(|(d, _)| *d < -COLLISION_TOLERANCE / 10.0);
         let Some((depth, c)) = deepest else {
             let d = p - center;
             return (d.x.abs() <= half && d.y.abs() <= half).then_some(p);
