@@ -294,6 +294,53 @@ fn warnings_name_what_looks_wrong_and_valid_puzzles_have_none() {
     );
 }
 
+/// The free cube's arena with a closed pocket exactly the cube's size (0.3 m square inside),
+/// turned 17 degrees about an off-grid center, and the goal region (0.3 m, turned with it)
+/// centered off the pocket's center: the cube's center fits in the region at one point only.
+fn exact_pocket(base: &str) -> String {
+    let (px, py, a) = (-0.8131f64, 0.6173f64, 17f64.to_radians());
+    let (s, c) = a.sin_cos();
+    let at = |u: f64, v: f64| [px + c * u - s * v, py + s * u + c * v];
+    let mut text = base.replace(
+        "center = [-1.5, 1.5]\nsize = [0.3, 0.3]",
+        &format!(
+            "center = {:?}\nsize = [0.3, 0.3]\nangle = {a}",
+            at(0.011, -0.007)
+        ),
+    );
+    for (name, u, v, w, h) in [
+        ("pocket_w", -0.25, 0.0, 0.2, 0.7),
+        ("pocket_e", 0.25, 0.0, 0.2, 0.7),
+        ("pocket_s", 0.0, -0.25, 0.3, 0.2),
+        ("pocket_n", 0.0, 0.25, 0.3, 0.2),
+    ] {
+        text.push_str(&format!(
+            "\n[[walls]]\nname = \"{name}\"\ncenter = {:?}\nsize = [{w}, {h}]\nangle = {a}\n",
+            at(u, v)
+        ));
+    }
+    text
+}
+
+#[test]
+fn a_goal_the_object_fits_at_one_point_only_gets_no_warning_and_a_tighter_one_does() {
+    let base = std::fs::read_to_string(common::own("free-cube")).expect("reads");
+    let path = Path::new("pocket.toml");
+    let text = exact_pocket(&base);
+    assert!(text.contains("angle = 0.29"), "the goal was not moved");
+    let p = puzzle::from_toml_str(&text, path).expect("valid");
+    let advice = p.advice();
+    assert!(
+        advice.iter().all(|w| !w.starts_with("goal: ")),
+        "{advice:?}"
+    );
+    // The pocket 0.4 mm narrower (each side wall 0.2 mm in, beyond the tolerance): no place.
+    let tighter = text.replace("size = [0.2, 0.7]", "size = [0.2004, 0.7]");
+    let p = puzzle::from_toml_str(&tighter, path).expect("valid");
+    let advice = p.advice();
+    assert!(advice.iter().any(|w| w.starts_with("goal: ")), "{advice:?}");
+}
+
 #[test]
 fn benchmark_scenes_load_without_a_goal_warning() {
     let Some(dir) = common::benchmarks() else {

@@ -10,6 +10,7 @@
 //! distances. Gauss-Newton steps with a Levenberg damping solve it (nalgebra); every result is
 //! then re-checked exactly.
 
+mod exact;
 mod window;
 
 pub use window::{WINDOW_SPACING, window_places};
@@ -34,6 +35,11 @@ const ITERATIONS: usize = 40;
 /// the object's bounding radius): they start at one reach and are pulled back to touch, so two
 /// are plenty; obstacles farther away are not evaluated.
 const WANDER: f64 = 2.0;
+
+/// Regions at most this many reaches across (half-diagonal) get the explicit free sets when
+/// the program finds nothing ([`exact`]); larger ones (anywhere in the scene) seldom have thin
+/// free sets and would cost more.
+const EXACT_EXTENT: f64 = 2.0;
 
 /// Where the object goes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -340,9 +346,10 @@ pub fn object_fits(world: &World, state: &State, object: usize, z: Vec2) -> bool
 
 /// Searches keyframes for moving `object` from configuration `state` to `place`, from up to
 /// `attempts` initialisations (alternately the middle of each face of a polygonal object, in a
-/// random order, and random angles around it; places drawn in the region); when none is feasible
-/// and the place is a region, as many again from places on the boundary of the set where the
-/// object fits in it ([`window_places`]: a thin window). Returns every feasible result found
+/// random order, and random angles around it; places drawn in the region); when none is feasible,
+/// from the explicit free sets of grasps and places ([`exact`]: exact for a point place, and for
+/// a region for the grasps it tries); when still none and the place is a region, as many again
+/// from places on the boundary of the set where the object fits in it ([`window_places`]). Returns every feasible result found
 /// (possibly none), in the order found, and the counts. Stops early, with what it found so far,
 /// once `stop` fires.
 pub fn keyframes(
@@ -401,8 +408,15 @@ pub fn keyframes(
             out.push(k);
         }
     }
-    // Nothing from places drawn in the region: the places that fit may be a thin window there.
-    // As many initialisations again start on the window's boundary (see [`window_places`]).
+    // Nothing from the program: the grasps or places that work may be a thin set. The explicit
+    // free sets find a point of it when it exists for the grasps they try (see [`exact`]).
+    if out.is_empty() && !stop.stopped() {
+        stats.attempts += 1;
+        out = exact::exact_keyframes(&prob, attempts.max(1), EXACT_EXTENT * reach);
+        stats.feasible += out.len();
+    }
+    // Still nothing for a region: as many initialisations again start on the boundary of where
+    // the object fits there (see [`window_places`]), for grasps the explicit sets did not try.
     if let Place::InRegion(g) = place
         && out.is_empty()
         && !stop.stopped()
@@ -463,3 +477,6 @@ pub fn keyframes_from(
     let (p, z) = prob.solve(p0, z0);
     prob.feasible(p, z)
 }
+
+#[cfg(test)]
+mod tests;

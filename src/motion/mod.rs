@@ -7,6 +7,7 @@
 
 mod cspace;
 mod exact;
+mod free_set;
 mod lattice;
 mod polygon;
 mod roadmap;
@@ -15,6 +16,7 @@ mod shortcut;
 
 pub use cspace::{CObstacle, CSpace, PLAN_MARGIN};
 pub use exact::{ExactConfig, ExactOutcome, exact_path, exact_path_in};
+pub use free_set::{Shifted, free_curve_points, free_vertices};
 pub use lattice::{LatticeConfig, NEIGHBOURS_8, lattice_path};
 pub use polygon::Polygon;
 pub use roadmap::Roadmap;

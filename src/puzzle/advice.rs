@@ -2,10 +2,8 @@
 //! limits far beyond the walls, a goal region the goal object cannot occupy anywhere).
 
 use super::model::Puzzle;
-use crate::geometry::{COLLISION_TOLERANCE, Vec2, World};
-
-/// Samples per side of the goal region when looking for a place of the goal object.
-const GOAL_SAMPLES: usize = 48;
+use crate::geometry::{COLLISION_TOLERANCE, Obstacle, Vec2, World};
+use crate::motion::{CObstacle, Shifted, free_vertices};
 
 impl Puzzle {
     /// Warnings about a valid puzzle, each naming its field; empty when nothing looks wrong.
@@ -17,7 +15,7 @@ impl Puzzle {
         self.never_touched(&mut out);
         if !self.goal_can_hold_goal_object() {
             out.push(
-                "goal: no sampled place in the goal region can hold the goal object's center \
+                "goal: no place in the goal region can hold the goal object's center \
                  without the object entering a wall, so the puzzle is probably unsolvable"
                     .to_string(),
             );
@@ -72,28 +70,44 @@ impl Puzzle {
         })
     }
 
-    /// Whether some place of a grid over the goal region (and its center) holds the goal
-    /// object's center with the object clear of every wall (objects can be moved, so they do
-    /// not count). `true` when there is no goal object: that is a validation problem instead.
+    /// Whether some place in the goal region holds the goal object's center with the object
+    /// clear of every wall, up to the model's tolerance (objects can be moved, so they do not
+    /// count): exactly, by the vertices of the region's free set ([`free_vertices`]), so a
+    /// region the object fits at one point only counts. `true` when there is no goal object:
+    /// that is a validation problem instead.
     fn goal_can_hold_goal_object(&self) -> bool {
         let Some(g) = self.goal_object() else {
             return true;
         };
         let world = World::new(self);
         let shape = world.object_shape(g);
-        let fits = |p: Vec2| {
-            world
-                .walls()
-                .all(|(w, c)| shape.distance(p, w, c).distance >= -COLLISION_TOLERANCE)
-        };
+        let walls: Vec<CObstacle> = world
+            .walls()
+            .enumerate()
+            .map(|(i, (w, c))| CObstacle::of(shape, Vec2::ZERO, w, c, Obstacle::Wall(i)))
+            .collect();
+        let walls: Vec<Shifted> = walls
+            .iter()
+            .map(|obstacle| Shifted {
+                obstacle,
+                shift: Vec2::ZERO,
+            })
+            .collect();
         let r = &self.goal;
         let (s, c) = r.angle.sin_cos();
-        let at = |u: f64, v: f64| {
-            let (lx, ly) = (u * r.size[0], v * r.size[1]);
-            Vec2::new(r.center[0] + c * lx - s * ly, r.center[1] + s * lx + c * ly)
-        };
-        let n = GOAL_SAMPLES;
-        let t = |k: usize| k as f64 / (n - 1) as f64 - 0.5;
-        fits(at(0.0, 0.0)) || (0..n).any(|i| (0..n).any(|j| fits(at(t(i), t(j)))))
+        // Inset by rounding, so that the corners are inside the region by its own test.
+        let (hx, hy) = (
+            (r.size[0] / 2.0 - 1e-9).max(0.0),
+            (r.size[1] / 2.0 - 1e-9).max(0.0),
+        );
+        let corners: Vec<Vec2> = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+            .iter()
+            .map(|&(x, y)| Vec2::new(r.center[0] + c * x - s * y, r.center[1] + s * x + c * y))
+            .collect();
+        let center = Vec2::from(r.center);
+        walls
+            .iter()
+            .all(|w| w.clearance(center) >= -COLLISION_TOLERANCE)
+            || !free_vertices(&corners, &walls, COLLISION_TOLERANCE).is_empty()
     }
 }

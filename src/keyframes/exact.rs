@@ -1,0 +1,129 @@
+//! Keyframes from explicit free sets, for when the program's random initialisations find none.
+//!
+//! A pick-place's keyframes are an agent position `p` touching the object at `c` (on the curve
+//! `c` + outline of the object grown by the agent's radius), free at the pick, and the object's
+//! place `z`, with the object free there and the agent free at `z - (c - p)`. For a place in a
+//! region, each candidate grasp fixes the offset `c - p`:
+//! - the candidates are the ends of the free arcs of that curve (where it crosses the outlines
+//!   of the agent's C-obstacles, computed exactly: a grasp from a corner of the free arcs, the
+//!   agent touching a wall, is found), the middles of the object's faces, and points 5 cm apart
+//!   round the curve;
+//! - for each, the places that work are the region minus the object's C-obstacles and minus the
+//!   agent's shifted by the offset: an explicit set, whose vertices ([`free_vertices`]) include a
+//!   point of it whenever it is not empty, however thin (a pocket exactly the object's size, or a
+//!   place where the agent must touch a wall, is one point).
+//!
+//! Every candidate is then checked exactly ([`Problem::feasible`]), as the program's results are.
+
+use crate::geometry::{Grasp, Mover, Vec2, rounded_outline};
+use crate::motion::{CObstacle, Shifted, free_curve_points, free_vertices};
+
+use super::{Keyframes, Place, Problem, STRICT, face_grasps};
+
+/// How far the C-obstacles are shrunk before their outlines are crossed, meters: a tenth of
+/// [`STRICT`], so that the vertices pass the exact check.
+const SHRINK: f64 = STRICT / 10.0;
+/// Spacing of the grasps sampled round the object for a place in a region, meters.
+const GRASP_SPACING: f64 = 0.05;
+/// The most grasps tried for a place in a region.
+const MOST_GRASPS: usize = 96;
+
+/// Feasible keyframes for `prob` from the explicit free sets (see the module doc), at most
+/// `limit`, in the order of the grasps above; none for a point place. Regions larger than
+/// `max_extent` meters across (half-diagonal) are left to the program: their free sets are
+/// seldom thin.
+pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> Vec<Keyframes> {
+    let region = match prob.place {
+        // A point place is the program's alone: its grasps are seldom a thin set, and the
+        // search asks for many that fail.
+        Place::At(_) => return Vec::new(),
+        Place::InRegion(g) => {
+            let (s, co) = g.angle.sin_cos();
+            // Inset by rounding, so that the corners pass the region's own test.
+            let (hx, hy) = (g.size[0] / 2.0 - 1e-9, g.size[1] / 2.0 - 1e-9);
+            if hx < 0.0 || hy < 0.0 {
+                return Vec::new();
+            }
+            let center = Vec2::from(g.center);
+            [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
+                .iter()
+                .map(|&(x, y)| center + Vec2::new(co * x - s * y, s * x + co * y))
+                .collect::<Vec<_>>()
+        }
+        Place::Anywhere([x0, x1, y0, y1]) => {
+            vec![
+                Vec2::new(x0, y0),
+                Vec2::new(x1, y0),
+                Vec2::new(x1, y1),
+                Vec2::new(x0, y1),
+            ]
+        }
+    };
+    let (lo, hi) = region.iter().fold(
+        (Vec2::splat(f64::INFINITY), Vec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), &p| (lo.min(p), hi.max(p)),
+    );
+    let extent = (hi - lo).length() / 2.0;
+    if extent.is_nan() || extent > max_extent {
+        return Vec::new();
+    }
+    let w = prob.world;
+    let state = prob.state;
+    let object = prob.object;
+    let c = state.objects[object];
+    let shape = w.object_shape(object);
+    let agent = w.agent_shape();
+    let mover = Mover::Carry(Grasp {
+        object,
+        offset: Vec2::ZERO,
+    });
+    let mut agent_obs = Vec::new();
+    let mut object_obs = Vec::new();
+    for (id, o, at) in w.obstacles(&state.objects, mover) {
+        agent_obs.push(CObstacle::of(agent, Vec2::ZERO, o, at, id));
+        object_obs.push(CObstacle::of(shape, Vec2::ZERO, o, at, id));
+    }
+    let core: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| v + c).collect();
+    let curve = rounded_outline(&core, shape.radius() + agent.radius());
+    let agent_here = shifted(&agent_obs, Vec2::ZERO);
+    let mut grasps = free_curve_points(&curve, &agent_here, SHRINK, 0.0);
+    let crossings = grasps.len();
+    grasps.extend(face_grasps(w, object, c));
+    // The same crossings again, then the samples.
+    let samples = free_curve_points(&curve, &agent_here, SHRINK, GRASP_SPACING);
+    grasps.extend(samples.into_iter().skip(crossings));
+    let object_here = shifted(&object_obs, Vec2::ZERO);
+    let mut out = Vec::new();
+    for p in grasps.into_iter().take(MOST_GRASPS) {
+        if out.len() >= limit {
+            break;
+        }
+        let offset = c - p;
+        let mut obs = object_here.clone();
+        obs.extend(shifted(&agent_obs, offset));
+        for z in free_vertices(&region, &obs, SHRINK) {
+            if let Some(k) = prob.feasible(p, z) {
+                push_distinct(&mut out, k);
+                break;
+            }
+        }
+    }
+    out
+}
+
+/// Every obstacle of `obs`, shifted by `shift`.
+fn shifted(obs: &[CObstacle], shift: Vec2) -> Vec<Shifted<'_>> {
+    obs.iter()
+        .map(|obstacle| Shifted { obstacle, shift })
+        .collect()
+}
+
+/// Appends `k` unless a result with nearly the same grasp and place is there already.
+fn push_distinct(out: &mut Vec<Keyframes>, k: Keyframes) {
+    if out.iter().all(|d| {
+        (d.grasp.offset - k.grasp.offset).length() > 1e-3
+            || (d.object_at - k.object_at).length() > 1e-3
+    }) {
+        out.push(k);
+    }
+}
