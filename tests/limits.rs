@@ -295,8 +295,9 @@ fn warnings_name_what_looks_wrong_and_valid_puzzles_have_none() {
 }
 
 /// The free cube's arena with a closed pocket exactly the cube's size (0.3 m square inside),
-/// turned 17 degrees about an off-grid center, and the goal region (0.3 m, turned with it)
-/// centered off the pocket's center: the cube's center fits in the region at one point only.
+/// turned 17 degrees about an off-grid center, the cube turned with it, and the goal region
+/// (0.3 m, turned too) centered off the pocket's center: the cube's center fits in the region
+/// at one point only, which a grid over the region misses.
 fn exact_pocket(base: &str) -> String {
     let (px, py, a) = (-0.8131f64, 0.6173f64, 17f64.to_radians());
     let (s, c) = a.sin_cos();
@@ -308,6 +309,8 @@ fn exact_pocket(base: &str) -> String {
             at(0.011, -0.007)
         ),
     );
+    // The cube turned with the pocket.
+    text = text.replace("name = \"cube\"", &format!("name = \"cube\"\nangle = {a}"));
     for (name, u, v, w, h) in [
         ("pocket_w", -0.25, 0.0, 0.2, 0.7),
         ("pocket_e", 0.25, 0.0, 0.2, 0.7),

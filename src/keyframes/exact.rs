@@ -77,11 +77,21 @@ pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> 
         object,
         offset: Vec2::ZERO,
     });
+    // Only obstacles that can meet the agent within a reach of the object at the pick, or
+    // within a reach of the region at the place, or the object in the region, count.
+    let (reach, middle) = (w.reach(object), (lo + hi) / 2.0);
     let mut agent_obs = Vec::new();
     let mut object_obs = Vec::new();
     for (id, o, at) in w.obstacles(&state.objects, mover) {
-        agent_obs.push(CObstacle::of(agent, Vec2::ZERO, o, at, id));
-        object_obs.push(CObstacle::of(shape, Vec2::ZERO, o, at, id));
+        let r = o.bounding_radius() + 1e-6;
+        let (to_pick, to_region) = ((at - c).length(), (at - middle).length());
+        if to_pick <= r + agent.radius() + reach || to_region <= r + agent.radius() + reach + extent
+        {
+            agent_obs.push(CObstacle::of(agent, Vec2::ZERO, o, at, id));
+        }
+        if to_region <= r + shape.bounding_radius() + extent {
+            object_obs.push(CObstacle::of(shape, Vec2::ZERO, o, at, id));
+        }
     }
     let core: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| v + c).collect();
     let curve = rounded_outline(&core, shape.radius() + agent.radius());

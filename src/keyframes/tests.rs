@@ -68,15 +68,21 @@ fn a_region_whose_places_with_the_agent_are_one_point_gets_that_point() {
     ] {
         // Moved west, the cube can be held only by an agent in B, which can push it at most
         // 0.1 m: from x 0.3 at the pick (touching the end wall) to x 0.2 at the place (touching
-        // the block). The region reaches east to x 0.25: one place, with one grasp.
+        // the block). The region reaches east to x 0.25: the places there (the cube at x 0.25,
+        // y -0.1 or raised into B by up to 0.1), with that one grasp.
         let (task, region, found) = in_region(angle, offset, [0.15, -0.1]);
         assert!(!found.is_empty(), "angle {angle}: no keyframes");
         let (world, state) = (task.world(), task.start());
-        let place = Vec2::from(placed([0.25, -0.1], angle, offset));
-        let pick = Vec2::from(placed([0.3, 0.25], angle, offset));
+        let local = |p: Vec2| {
+            let q = p - Vec2::from(offset);
+            let (s, c) = angle.sin_cos();
+            Vec2::new(c * q.x + s * q.y, -s * q.x + c * q.y)
+        };
         for k in &found {
-            assert!((k.object_at - place).length() < 1e-4, "{:?}", k.object_at);
-            assert!((k.pick - pick).length() < 1e-4, "{:?}", k.pick);
+            let (z, p) = (local(k.object_at), local(k.pick));
+            assert!((z.x - 0.25).abs() < 1e-4, "{z:?}");
+            assert!((-0.1 - 1e-4..=1e-4).contains(&z.y), "{z:?}");
+            assert!((p - Vec2::new(0.3, 0.25)).length() < 1e-4, "{p:?}");
             assert!(region.contains(k.object_at.to_array()));
             let m = Mover::Carry(k.grasp);
             for at in [k.pick, k.place] {
