@@ -132,6 +132,36 @@ fn a_wall_drag_adds_one_wall_with_the_dragged_extent_and_undo_removes_it() {
 }
 
 #[test]
+fn a_wall_drawn_over_the_goal_region_is_warned_about_live_and_undo_clears_it() {
+    let dir = tmp_dir("warn");
+    let path = copy_puzzle("free-cube.toml", &dir);
+    let mut h = editor(&path);
+    h.run_steps(2);
+    assert!(h.state().edit.warnings.is_empty());
+    h.get_by_label("Wall").click();
+    h.run_steps(2);
+    // The goal region is 0.3 m square at (-1.5, 1.5): the wall covers it and more.
+    drag(&mut h, [-1.8, 1.2], [-1.2, 1.8]);
+    h.run_steps(2);
+    let warnings = h.state().edit.warnings.clone();
+    assert!(
+        warnings.iter().any(|w| w.starts_with("goal: no place")),
+        "{warnings:?}"
+    );
+    let proof = warnings
+        .iter()
+        .find(|w| w.starts_with("cannot be solved: "))
+        .unwrap_or_else(|| panic!("no proof in {warnings:?}"))
+        .clone();
+    // Shown in the properties panel, and the search is still allowed (warnings are no problems).
+    h.get_by_label(&proof);
+    assert!(h.state().edit.problems.is_empty());
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run_steps(2);
+    assert!(h.state().edit.warnings.is_empty());
+}
+
+#[test]
 fn a_hum_subgoal_placed_for_the_selected_object_is_saved_to_the_file() {
     let dir = tmp_dir("hum");
     let path = copy_puzzle("four-blocks.toml", &dir);

@@ -16,7 +16,10 @@ pub struct Editing {
     pub canvas: Canvas,
     /// The problems of the puzzle as it is now (see [`Editing::refresh_problems`]).
     pub problems: Vec<Problem>,
-    /// The document revision `problems` were computed for.
+    /// The warnings about the puzzle as it is now, when it has no problems
+    /// ([`problems::warnings`]); they do not keep it from being searched.
+    pub warnings: Vec<String>,
+    /// The document revision `problems` and `warnings` were computed for.
     problems_rev: Option<u64>,
     /// The demonstration being recorded (kept while other tools are used).
     pub demo: Option<DemoMode>,
@@ -31,6 +34,7 @@ impl Editing {
             selection: Selected::none(),
             canvas: Canvas::default(),
             problems: Vec::new(),
+            warnings: Vec::new(),
             problems_rev: None,
             demo: None,
         }
@@ -64,14 +68,15 @@ impl Editing {
         self.canvas.fit_pending = true;
     }
 
-    /// Recomputes the problems when the document changed since they were computed, and drops
-    /// selected parts that no longer exist.
+    /// Recomputes the problems and warnings when the document changed since they were
+    /// computed, and drops selected parts that no longer exist.
     pub fn refresh_problems(&mut self) {
         if self.problems_rev != Some(self.doc.revision()) {
             let p = self.doc.puzzle();
             self.selection
                 .retain(|s| super::tools::selected_center(p, s).is_some());
             self.problems = problems::problems(self.doc.puzzle());
+            self.warnings = problems::warnings(self.doc.puzzle());
             self.problems_rev = Some(self.doc.revision());
         }
     }

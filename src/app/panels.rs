@@ -231,8 +231,10 @@ pub(super) fn right_panel(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
                 }
                 ui.separator();
                 ui.heading(format!("Problems ({})", edit.problems.len()));
-                if edit.problems.is_empty() {
+                if edit.problems.is_empty() && edit.warnings.is_empty() {
                     ui.label("none: the puzzle can be planned");
+                } else if edit.problems.is_empty() {
+                    ui.label("none: a search can start");
                 }
                 for pr in &edit.problems {
                     let r = ui.selectable_label(
@@ -241,6 +243,13 @@ pub(super) fn right_panel(ui: &mut egui::Ui, edit: &Editing) -> Option<Action> {
                     );
                     if r.clicked() && pr.about.is_some() {
                         action = Some(Action::Select(pr.about));
+                    }
+                }
+                if !edit.warnings.is_empty() {
+                    ui.separator();
+                    ui.heading(format!("Warnings ({})", edit.warnings.len()));
+                    for w in &edit.warnings {
+                        ui.label(RichText::new(w).color(egui::Color32::from_rgb(170, 100, 0)));
                     }
                 }
             });

@@ -1,8 +1,12 @@
 //! Live validation of the puzzle under edit: every problem that keeps it from being planned
-//! ([`Puzzle::problems`]), with where to mark it on the canvas.
+//! ([`Puzzle::problems`]), with where to mark it on the canvas; and the warnings about a puzzle
+//! that can be planned (what `subgoal check` warns: [`Puzzle::advice`] and a proof that it
+//! cannot be solved, [`prove_unsolvable`]), from the same exact geometry as the planner.
 
 use super::tools::Selection;
+use crate::proof::prove_unsolvable;
 use crate::puzzle::{ModelError, Puzzle, Subject};
+use crate::task::Task;
 
 /// One problem of the puzzle.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,6 +41,19 @@ pub fn problems(p: &Puzzle) -> Vec<Problem> {
         .collect()
 }
 
+/// The warnings about `p` when it has no problems (none otherwise: the problems come first):
+/// its advice, then why it cannot be solved, if that is proven.
+pub fn warnings(p: &Puzzle) -> Vec<String> {
+    if !p.problems().is_empty() {
+        return Vec::new();
+    }
+    let mut out = p.advice();
+    if let Some(reason) = prove_unsolvable(&Task::new(p.clone())) {
+        out.push(format!("cannot be solved: {reason}"));
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -60,6 +77,25 @@ mod tests {
         );
         assert!(found.iter().any(|f| f.about == Some(Selection::Agent)));
         assert!(found.iter().any(|f| f.about == Some(Selection::Object(1))));
+    }
+
+    #[test]
+    fn a_goal_region_inside_a_wall_is_warned_about_and_a_free_one_is_not() {
+        let mut p = crate::puzzle::load("puzzles/free-cube.toml".as_ref())
+            .unwrap()
+            .puzzle;
+        assert!(warnings(&p).is_empty());
+        // The goal region inside the east wall: valid, but never reached.
+        p.goal.center = [2.05, 0.0];
+        let found = warnings(&p);
+        assert!(found.iter().any(|w| w.starts_with("goal: ")), "{found:?}");
+        assert!(
+            found.iter().any(|w| w.starts_with("cannot be solved: ")),
+            "{found:?}"
+        );
+        // With a problem, only the problem is shown.
+        p.objects[0].goal = false;
+        assert!(warnings(&p).is_empty());
     }
 
     #[test]
