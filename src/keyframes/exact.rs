@@ -37,19 +37,8 @@ pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> 
         // A point place is the program's alone: its grasps are seldom a thin set, and the
         // search asks for many that fail.
         Place::At(_) => return Vec::new(),
-        Place::InRegion(g) => {
-            let (s, co) = g.angle.sin_cos();
-            // Inset by rounding, so that the corners pass the region's own test.
-            let (hx, hy) = (g.size[0] / 2.0 - 1e-9, g.size[1] / 2.0 - 1e-9);
-            if hx < 0.0 || hy < 0.0 {
-                return Vec::new();
-            }
-            let center = Vec2::from(g.center);
-            [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-                .iter()
-                .map(|&(x, y)| center + Vec2::new(co * x - s * y, s * x + co * y))
-                .collect::<Vec<_>>()
-        }
+        // Inset by rounding, so that the corners pass the region's own test.
+        Place::InRegion(g) => g.corners(1e-9).map(Vec2::from).to_vec(),
         Place::Anywhere([x0, x1, y0, y1]) => {
             vec![
                 Vec2::new(x0, y0),

@@ -94,8 +94,15 @@ pub fn free_vertices(region: &[Vec2], obstacles: &[Shifted], shrink: f64) -> Vec
         }
     }
     let slack = shrink + ROUNDING;
+    // The bounds too: for a region squeezed to a segment or a point, the edges alone do not
+    // bound it along its length.
+    let (blo, bhi) = (lo - Vec2::splat(ROUNDING), hi + Vec2::splat(ROUNDING));
     candidates.retain(|&p| {
-        p.is_finite() && inside_convex(region, p) && near.iter().all(|o| o.clearance(p) >= -slack)
+        p.is_finite()
+            && p.cmpge(blo).all()
+            && p.cmple(bhi).all()
+            && inside_convex(region, p)
+            && near.iter().all(|o| o.clearance(p) >= -slack)
     });
     candidates
 }

@@ -28,14 +28,6 @@ pub fn goal_walled_off(task: &Task) -> bool {
     if !map.point_free(start) {
         return false;
     }
-    let (sn, c) = g.angle.sin_cos();
-    let (hx, hy) = (g.size[0] / 2.0, g.size[1] / 2.0);
-    let corner = |x: f64, y: f64| Vec2::from(g.center) + Vec2::new(c * x - sn * y, sn * x + c * y);
-    let corners = [
-        corner(-hx, -hy),
-        corner(hx, -hy),
-        corner(hx, hy),
-        corner(-hx, hy),
-    ];
+    let corners = g.corners(0.0).map(Vec2::from);
     boundary_unreachable(&cs, &map, start, &corners)
 }

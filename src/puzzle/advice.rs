@@ -94,16 +94,8 @@ impl Puzzle {
             })
             .collect();
         let r = &self.goal;
-        let (s, c) = r.angle.sin_cos();
         // Inset by rounding, so that the corners are inside the region by its own test.
-        let (hx, hy) = (
-            (r.size[0] / 2.0 - 1e-9).max(0.0),
-            (r.size[1] / 2.0 - 1e-9).max(0.0),
-        );
-        let corners: Vec<Vec2> = [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)]
-            .iter()
-            .map(|&(x, y)| Vec2::new(r.center[0] + c * x - s * y, r.center[1] + s * x + c * y))
-            .collect();
+        let corners = r.corners(1e-9).map(Vec2::from);
         let center = Vec2::from(r.center);
         walls
             .iter()

@@ -72,6 +72,21 @@ impl GoalRegion {
         lx.abs() <= self.size[0] / 2.0 && ly.abs() <= self.size[1] / 2.0
     }
 
+    /// The region's corners, counter-clockwise from the one at its own (-x, -y), with each side
+    /// moved `inset` meters inward (not past the center), meters. An inset of 1e-9 keeps
+    /// corners computed through the rotation inside the region by [`GoalRegion::contains`].
+    pub fn corners(&self, inset: f64) -> [[f64; 2]; 4] {
+        let (s, c) = self.angle.sin_cos();
+        let hx = (self.size[0] / 2.0 - inset).max(0.0);
+        let hy = (self.size[1] / 2.0 - inset).max(0.0);
+        [(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)].map(|(x, y)| {
+            [
+                self.center[0] + c * x - s * y,
+                self.center[1] + s * x + c * y,
+            ]
+        })
+    }
+
     /// The axis-aligned box that bounds the region: `[x_min, x_max, y_min, y_max]`, meters.
     pub fn aabb(&self) -> [f64; 4] {
         crate::geometry::rotated_aabb(self.center, self.size, self.angle)

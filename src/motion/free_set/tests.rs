@@ -104,6 +104,32 @@ fn a_pocket_exactly_the_movers_size_is_one_point() {
 }
 
 #[test]
+fn a_region_squeezed_to_a_segment_keeps_to_its_length() {
+    // A region 1 m long and 0 wide along x, and two long bars crossing in an X at (2, 0):
+    // their outlines cross on the x axis at about x 1.9 and 2.1, beyond the region's end
+    // though on its line, and their bounds overlap the region's.
+    let region = [
+        Vec2::new(-0.5, 0.0),
+        Vec2::new(0.5, 0.0),
+        Vec2::new(0.5, 0.0),
+        Vec2::new(-0.5, 0.0),
+    ];
+    let bars = [
+        rect(Vec2::new(2.0, 0.0), Vec2::new(2.5, 0.02), 0.4, 0.02),
+        rect(Vec2::new(2.0, 0.0), Vec2::new(2.5, 0.02), -0.4, 0.02),
+    ];
+    let found = free_vertices(&region, &shifted(&bars), 1e-6);
+    assert!(!found.is_empty());
+    assert!(found.iter().all(|p| p.x.abs() <= 0.5 + 1e-9), "{found:?}");
+    // A point region is its own only candidate.
+    let point = [Vec2::new(0.2, 0.1); 4];
+    assert_eq!(
+        free_vertices(&point, &[], 1e-6),
+        vec![Vec2::new(0.2, 0.1); 4]
+    );
+}
+
+#[test]
 fn a_shifted_obstacle_is_where_its_shift_puts_it() {
     let o = [rect(Vec2::ZERO, Vec2::splat(0.1), 0.0, 0.05)];
     let at = Shifted {
