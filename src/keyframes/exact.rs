@@ -84,14 +84,11 @@ pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> 
     }
     let core: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| v + c).collect();
     let curve = rounded_outline(&core, shape.radius() + agent.radius());
-    let agent_here = shifted(&agent_obs, Vec2::ZERO);
-    let mut grasps = free_curve_points(&curve, &agent_here, SHRINK, 0.0);
-    let crossings = grasps.len();
+    let agent_here = Shifted::each(&agent_obs, Vec2::ZERO);
+    let (mut grasps, samples) = free_curve_points(&curve, &agent_here, SHRINK, GRASP_SPACING);
     grasps.extend(face_grasps(w, object, c));
-    // The same crossings again, then the samples.
-    let samples = free_curve_points(&curve, &agent_here, SHRINK, GRASP_SPACING);
-    grasps.extend(samples.into_iter().skip(crossings));
-    let object_here = shifted(&object_obs, Vec2::ZERO);
+    grasps.extend(samples);
+    let object_here = Shifted::each(&object_obs, Vec2::ZERO);
     let mut out = Vec::new();
     for p in grasps.into_iter().take(MOST_GRASPS) {
         if out.len() >= limit {
@@ -99,7 +96,7 @@ pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> 
         }
         let offset = c - p;
         let mut obs = object_here.clone();
-        obs.extend(shifted(&agent_obs, offset));
+        obs.extend(Shifted::each(&agent_obs, offset));
         for z in free_vertices(&region, &obs, SHRINK) {
             if let Some(k) = prob.feasible(p, z) {
                 push_distinct(&mut out, k);
@@ -108,13 +105,6 @@ pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> 
         }
     }
     out
-}
-
-/// Every obstacle of `obs`, shifted by `shift`.
-fn shifted(obs: &[CObstacle], shift: Vec2) -> Vec<Shifted<'_>> {
-    obs.iter()
-        .map(|obstacle| Shifted { obstacle, shift })
-        .collect()
 }
 
 /// Appends `k` unless a result with nearly the same grasp and place is there already.

@@ -346,11 +346,12 @@ pub fn object_fits(world: &World, state: &State, object: usize, z: Vec2) -> bool
 
 /// Searches keyframes for moving `object` from configuration `state` to `place`, from up to
 /// `attempts` initialisations (alternately the middle of each face of a polygonal object, in a
-/// random order, and random angles around it; places drawn in the region); when none is feasible,
-/// from the explicit free sets of grasps and places ([`exact`]: exact for a point place, and for
-/// a region for the grasps it tries); when still none and the place is a region, as many again
-/// from places on the boundary of the set where the object fits in it ([`window_places`]). Returns every feasible result found
-/// (possibly none), in the order found, and the counts. Stops early, with what it found so far,
+/// random order, and random angles around it; places drawn in the region); when none is feasible
+/// and the place is a region at most [`EXACT_EXTENT`] reaches across, from its explicit free sets
+/// ([`exact`]: a place whenever one exists for the grasps it tries); when still none and the
+/// place is a region, as many again from places on the boundary of the set where the object fits
+/// in it ([`window_places`]). Returns every feasible result found (possibly none), in the order
+/// found, and the counts. Stops early, with what it found so far,
 /// once `stop` fires.
 pub fn keyframes(
     world: &World,

@@ -28,7 +28,15 @@ pub struct Shifted<'a> {
     pub shift: Vec2,
 }
 
-impl Shifted<'_> {
+impl<'a> Shifted<'a> {
+    /// Every obstacle of `obstacles`, shifted by `shift`.
+    pub fn each(obstacles: &'a [CObstacle], shift: Vec2) -> Vec<Self> {
+        obstacles
+            .iter()
+            .map(|obstacle| Shifted { obstacle, shift })
+            .collect()
+    }
+
     /// Signed clearance of `p`: negative inside.
     pub fn clearance(&self, p: Vec2) -> f64 {
         self.obstacle.core.signed_distance(p - self.shift) - self.obstacle.radius
@@ -109,14 +117,15 @@ pub fn free_vertices(region: &[Vec2], obstacles: &[Shifted], shrink: f64) -> Vec
 
 /// Points of the curve `curve` (pieces, e.g. the agent positions touching an object) outside
 /// every obstacle shrunk by `shrink` meters: where it crosses their outlines (the ends of its
-/// free arcs, exactly), then points about `spacing` meters apart along it. Each has clearance at
-/// least `-(shrink + 1e-9)` from every unshrunk obstacle. Crossings first, in curve order.
+/// free arcs, exactly), in curve order, and apart from those, points about `spacing` meters apart
+/// along it (none for a spacing of 0). Each has clearance at least `-(shrink + 1e-9)` from every
+/// unshrunk obstacle.
 pub fn free_curve_points(
     curve: &[Piece],
     obstacles: &[Shifted],
     shrink: f64,
     spacing: f64,
-) -> Vec<Vec2> {
+) -> (Vec<Vec2>, Vec<Vec2>) {
     let (lo, hi) = curve.iter().map(piece_bounds).fold(
         (Vec2::splat(f64::INFINITY), Vec2::splat(f64::NEG_INFINITY)),
         |(lo, hi), (a, b)| (lo.min(a), hi.max(b)),
@@ -126,26 +135,29 @@ pub fn free_curve_points(
         .map(|o| (o, o.pieces(shrink)))
         .filter(|(_, pieces)| pieces.iter().any(|p| overlaps(piece_bounds(p), (lo, hi))))
         .collect();
-    let mut out = Vec::new();
+    let mut crossed = Vec::new();
     for a in curve {
         let ba = piece_bounds(a);
         for (_, pieces) in &near {
             for b in pieces {
                 if overlaps(ba, piece_bounds(b)) {
-                    crossings(a, b, &mut out);
+                    crossings(a, b, &mut crossed);
                 }
             }
         }
     }
+    let mut samples = Vec::new();
     if spacing > 0.0 {
         for a in curve {
             let n = (a.lipschitz() / spacing).ceil().clamp(1.0, 1e4) as usize;
-            out.extend((0..n).map(|k| a.at(k as f64 / n as f64)));
+            samples.extend((0..n).map(|k| a.at(k as f64 / n as f64)));
         }
     }
     let slack = shrink + ROUNDING;
-    out.retain(|&p| p.is_finite() && near.iter().all(|(o, _)| o.clearance(p) >= -slack));
-    out
+    let free = |p: &Vec2| p.is_finite() && near.iter().all(|(o, _)| o.clearance(*p) >= -slack);
+    crossed.retain(free);
+    samples.retain(free);
+    (crossed, samples)
 }
 
 /// Whether `p` is inside the counter-clockwise convex polygon `poly` (within rounding).

@@ -2,8 +2,8 @@
 //! limits far beyond the walls, a goal region the goal object cannot occupy anywhere).
 
 use super::model::Puzzle;
-use crate::geometry::{COLLISION_TOLERANCE, Obstacle, Vec2, World};
-use crate::motion::{CObstacle, Shifted, free_vertices};
+use crate::geometry::{COLLISION_TOLERANCE, Vec2, World};
+use crate::motion::{CSpace, Shifted, free_vertices};
 
 impl Puzzle {
     /// Warnings about a valid puzzle, each naming its field; empty when nothing looks wrong.
@@ -80,19 +80,8 @@ impl Puzzle {
             return true;
         };
         let world = World::new(self);
-        let shape = world.object_shape(g);
-        let walls: Vec<CObstacle> = world
-            .walls()
-            .enumerate()
-            .map(|(i, (w, c))| CObstacle::of(shape, Vec2::ZERO, w, c, Obstacle::Wall(i)))
-            .collect();
-        let walls: Vec<Shifted> = walls
-            .iter()
-            .map(|obstacle| Shifted {
-                obstacle,
-                shift: Vec2::ZERO,
-            })
-            .collect();
+        let among_walls = CSpace::object_among_walls(&world, g, 0.0);
+        let walls = Shifted::each(among_walls.obstacles(), Vec2::ZERO);
         let r = &self.goal;
         // Inset by rounding, so that the corners are inside the region by its own test.
         let corners = r.corners(1e-9).map(Vec2::from);

@@ -31,13 +31,7 @@ fn square(c: Vec2, half: f64, angle: f64) -> Vec<Vec2> {
 }
 
 fn shifted(obstacles: &[CObstacle]) -> Vec<Shifted<'_>> {
-    obstacles
-        .iter()
-        .map(|obstacle| Shifted {
-            obstacle,
-            shift: Vec2::ZERO,
-        })
-        .collect()
+    Shifted::each(obstacles, Vec2::ZERO)
 }
 
 /// The two C-obstacles on either side of the line through `at` along `dir`, each inflated by
