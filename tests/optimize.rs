@@ -85,12 +85,22 @@ fn a_walk_round_the_wall_is_taken_out_by_relocating_a_carry() {
         &raw,
         &OptimizeConfig {
             relocate: false,
+            nudge: false,
             ..cfg
         },
         seed,
         None,
     );
-    let with = optimize(search.task(), &raw, &cfg, seed, None);
+    let with = optimize(
+        search.task(),
+        &raw,
+        &OptimizeConfig {
+            nudge: false,
+            ..cfg
+        },
+        seed,
+        None,
+    );
     assert_no_worse(&p, &raw, &without);
     assert_no_worse(&p, &raw, &with);
     assert!(with.optimized.carries <= without.optimized.carries);
@@ -100,6 +110,51 @@ fn a_walk_round_the_wall_is_taken_out_by_relocating_a_carry() {
         with.optimized,
         without.optimized
     );
+}
+
+#[test]
+fn a_cube_tucked_across_a_ring_corridor_is_nudged_so_the_agent_steps_past_it() {
+    // ring-tucked-35: the cube closes the ring corridor at its corner. At this seed the settled
+    // plan walks round the ring twice, to pull the cube from the west and then to push it from
+    // the east. The nudge puts it down 13 cm off, against the inner walls, from a grasp where
+    // the agent touches the outer wall: the agent then passes east of it with 2 cm to spare
+    // and pushes it the whole way along the south corridor.
+    let p = load("ring-tucked-35");
+    let seed = 7175598656808505375;
+    let mut search = ForwardSearch::new(p.clone(), SearchConfig::default(), seed);
+    let status = search
+        .run(Some(Instant::now() + Duration::from_secs(120)), |_| {})
+        .clone();
+    let Status::Solved(raw) = status else {
+        panic!("ring-tucked-35 is solved at seed {seed}: {status:?}")
+    };
+    let cfg = OptimizeConfig::with_sub(search.config().sub);
+    let run = |nudge| {
+        let o = optimize(
+            search.task(),
+            &raw,
+            &OptimizeConfig { nudge, ..cfg },
+            seed,
+            None,
+        );
+        assert_no_worse(&p, &raw, &o);
+        o
+    };
+    let (without, with) = (run(false), run(true));
+    assert!(with.optimized.carries <= without.optimized.carries);
+    // A walk round the ring is more than 10 m; the nudged plan has none.
+    assert!(
+        with.optimized.length < without.optimized.length - 10.0 && with.optimized.length < 10.0,
+        "nudged: {:?}, without: {:?}",
+        with.optimized,
+        without.optimized
+    );
+    // The first carry moves the cube less than a reach, and the walk to the next is direct.
+    let Segment::Carry { path, .. } = &with.plan.segments[1] else {
+        panic!("a walk, then a carry: {:?}", with.plan.segments[1])
+    };
+    let moved = Vec2::from(*path.last().expect("a path")) - Vec2::from(path[0]);
+    assert!(moved.length() < 0.39, "{moved:?}");
 }
 
 #[test]

@@ -29,10 +29,18 @@ const GRASP_SPACING: f64 = 0.05;
 const MOST_GRASPS: usize = 96;
 
 /// Feasible keyframes for `prob` from the explicit free sets (see the module doc), at most
-/// `limit`, in the order of the grasps above; none for a point place. Regions larger than
+/// `limit`, in the order of the grasps above (or only from the agent positions `picks`, where
+/// given), and for each grasp the first `per_grasp` vertices of its free places that pass; none
+/// for a point place. Regions larger than
 /// `max_extent` meters across (half-diagonal) are left to the program: their free sets are
 /// seldom thin.
-pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> Vec<Keyframes> {
+pub(super) fn exact_keyframes(
+    prob: &Problem,
+    limit: usize,
+    per_grasp: usize,
+    max_extent: f64,
+    picks: Option<&[Vec2]>,
+) -> Vec<Keyframes> {
     let region = match prob.place {
         // A point place is the program's alone: its grasps are seldom a thin set, and the
         // search asks for many that fail.
@@ -84,10 +92,17 @@ pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> 
     }
     let core: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| v + c).collect();
     let curve = rounded_outline(&core, shape.radius() + agent.radius());
-    let agent_here = Shifted::each(&agent_obs, Vec2::ZERO);
-    let (mut grasps, samples) = free_curve_points(&curve, &agent_here, SHRINK, GRASP_SPACING);
-    grasps.extend(face_grasps(w, object, c));
-    grasps.extend(samples);
+    let grasps = match picks {
+        Some(picks) => picks.to_vec(),
+        None => {
+            let agent_here = Shifted::each(&agent_obs, Vec2::ZERO);
+            let (mut grasps, samples) =
+                free_curve_points(&curve, &agent_here, SHRINK, GRASP_SPACING);
+            grasps.extend(face_grasps(w, object, c));
+            grasps.extend(samples);
+            grasps
+        }
+    };
     let object_here = Shifted::each(&object_obs, Vec2::ZERO);
     let mut out = Vec::new();
     for p in grasps.into_iter().take(MOST_GRASPS) {
@@ -97,10 +112,14 @@ pub(super) fn exact_keyframes(prob: &Problem, limit: usize, max_extent: f64) -> 
         let offset = c - p;
         let mut obs = object_here.clone();
         obs.extend(Shifted::each(&agent_obs, offset));
+        let mut taken = 0;
         for z in free_vertices(&region, &obs, SHRINK) {
-            if let Some(k) = prob.feasible(p, z) {
-                push_distinct(&mut out, k);
+            if taken >= per_grasp || out.len() >= limit {
                 break;
+            }
+            if let Some(k) = prob.feasible(p, z) {
+                taken += 1;
+                push_distinct(&mut out, k);
             }
         }
     }

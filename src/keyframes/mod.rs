@@ -413,7 +413,7 @@ pub fn keyframes(
     // free sets find a point of it when it exists for the grasps they try (see [`exact`]).
     if out.is_empty() && !stop.stopped() {
         stats.attempts += 1;
-        out = exact::exact_keyframes(&prob, attempts.max(1), EXACT_EXTENT * reach);
+        out = exact::exact_keyframes(&prob, attempts.max(1), 1, EXACT_EXTENT * reach, None);
         stats.feasible += out.len();
     }
     // Still nothing for a region: as many initialisations again start on the boundary of where
@@ -438,6 +438,47 @@ pub fn keyframes(
         }
     }
     (out, stats)
+}
+
+/// Feasible keyframes for moving `object` from `state` into region `g` (at most
+/// [`EXACT_EXTENT`] reaches across; none for a larger one) from its explicit free sets alone:
+/// for each grasp they try (the agent touching a wall, face middles, points round the object),
+/// up to `per_grasp` vertices of the places that work with it, at most `limit` in all. The
+/// vertices are the extreme places: the object, or the agent, touching what bounds them, where
+/// a place that leaves the agent room to pass afterwards often lies.
+pub fn free_set_keyframes(
+    world: &World,
+    state: &State,
+    object: usize,
+    g: GoalRegion,
+    per_grasp: usize,
+    limit: usize,
+) -> Vec<Keyframes> {
+    let prob = Problem::new(world, state, object, Place::InRegion(g));
+    exact::exact_keyframes(
+        &prob,
+        limit,
+        per_grasp,
+        EXACT_EXTENT * world.reach(object),
+        None,
+    )
+}
+
+/// A place in region `g` (at most [`EXACT_EXTENT`] reaches across) for `object`, carried from
+/// `state` with grasp `offset` (the object rides at `agent + offset`), from the explicit free
+/// set of the places that work with that grasp: one whenever that set is not empty, however
+/// thin. For re-planning a known grasp where the keyframe program started from it finds none.
+pub fn grasp_place_in_region(
+    world: &World,
+    state: &State,
+    object: usize,
+    g: GoalRegion,
+    offset: Vec2,
+) -> Option<Keyframes> {
+    let prob = Problem::new(world, state, object, Place::InRegion(g));
+    let pick = [state.objects[object] - offset];
+    let reach = EXACT_EXTENT * world.reach(object);
+    exact::exact_keyframes(&prob, 1, 1, reach, Some(&pick)).pop()
 }
 
 /// Agent positions touching the middle of each face of the object's core at `c`: the grasps

@@ -56,7 +56,7 @@ fn in_region(angle: f64, offset: [f64; 2], center: [f64; 2]) -> (Task, GoalRegio
     let state = task.start();
     let cube = task.goal_object();
     let prob = Problem::new(world, &state, cube, Place::InRegion(region));
-    let found = exact::exact_keyframes(&prob, 4, 2.0 * world.reach(cube));
+    let found = exact::exact_keyframes(&prob, 4, 1, 2.0 * world.reach(cube), None);
     (task, region, found)
 }
 

@@ -30,11 +30,16 @@
 //!    the three paths are all it affects.
 //!
 //! The first three passes repeat until a round changes nothing, at most
-//! [`OptimizeConfig::rounds`] times, or until the deadline; the fourth runs once, in plan order. Paths are planned by the same motion planner as the search's
+//! [`OptimizeConfig::rounds`] times, or until the deadline. Then the **nudge** pass: a carry
+//! whose walk is a detour and whose object the next carry moves again becomes a small move to
+//! an extreme place near the object, from a grasp reached directly, and one carry for the two
+//! ([`nudge`]); after a nudge is taken the passes run again (at most twice as many rounds in
+//! all). The fourth pass runs once, in plan order. Paths are planned by the same motion planner as the search's
 //! ([`crate::motion`]). One seeded RNG drives the keyframe program: the same plan and seed give
 //! the same result. The result is never worse than the input: pick-places never increase, and
 //! the length never exceeds the input's.
 
+pub mod nudge;
 mod passes;
 pub mod relocate;
 pub mod skeleton;
@@ -65,6 +70,8 @@ pub struct OptimizeConfig {
     pub rounds: usize,
     /// Whether the place pass also relocates carries followed by a detour ([`relocate`]).
     pub relocate: bool,
+    /// Whether settled plans get the nudge pass ([`nudge`]).
+    pub nudge: bool,
 }
 
 impl OptimizeConfig {
@@ -79,6 +86,7 @@ impl OptimizeConfig {
             regrasp_candidates: 6,
             rounds: 4,
             relocate: true,
+            nudge: true,
         }
     }
 }
@@ -292,7 +300,8 @@ pub fn optimize_until(
         relocate_tried: Default::default(),
     };
     let mut accepted = [0usize; 4];
-    for _ in 0..cfg.rounds {
+    let mut rounds = 0;
+    loop {
         let removed = passes::remove(&mut opt);
         let merged = passes::merge(&mut opt) + passes::split(&mut opt);
         let mut placed = passes::place(&mut opt);
@@ -302,7 +311,22 @@ pub fn optimize_until(
         accepted[0] += removed;
         accepted[1] += merged;
         accepted[2] += placed;
-        if removed + merged + placed == 0 || opt.late() {
+        rounds += 1;
+        if opt.late() {
+            break;
+        }
+        if removed + merged + placed > 0 && rounds < cfg.rounds {
+            continue;
+        }
+        // Settled (or out of rounds): nudges change the plan's skeleton more than the passes
+        // above, so they come only now, and the passes run again after one is taken.
+        let nudged = if cfg.nudge && rounds < 2 * cfg.rounds {
+            nudge::nudge(&mut opt)
+        } else {
+            0
+        };
+        accepted[2] += nudged;
+        if nudged == 0 || opt.late() {
             break;
         }
     }

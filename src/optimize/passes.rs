@@ -40,7 +40,8 @@ fn sweep_remove(opt: &mut Optimizer<'_>, noops_only: bool) -> usize {
 
 /// Merges runs of consecutive carries of one object, the longest merge first; then merges a
 /// carry with a later one of the same object (the farthest first), where the carries between
-/// still plan.
+/// still plan: either the first carry takes the object where the later one put it, or the
+/// carries between come first and the later carry takes the object from where it stood.
 pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
     let mut accepted = 0;
     let mut i = 0;
@@ -78,6 +79,21 @@ pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
                 if opt.try_after(i, &steps) {
                     accepted += 1;
                     break 'runs;
+                }
+                // Or the other way round, for a later carry: the carries between come first,
+                // from where things stood before carry i, and carry j (its grasp first) takes
+                // the object from where it stood to where carry j put it.
+                if j > last {
+                    let mut steps = skeleton[i + 1..j].to_vec();
+                    steps.push(Step {
+                        place,
+                        ..skeleton[j]
+                    });
+                    steps.extend_from_slice(&skeleton[j + 1..]);
+                    if opt.try_after(i, &steps) {
+                        accepted += 1;
+                        break 'runs;
+                    }
                 }
             }
         }

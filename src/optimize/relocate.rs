@@ -26,13 +26,13 @@ const DETOUR_RATIO: f64 = 1.5;
 const DETOUR_EXCESS: f64 = 1.0;
 /// A relocation must shorten the walks and carries it changes by this many reaches: it is
 /// there to take a detour out, and each try costs a keyframe search and motion queries.
-const MIN_GAIN: f64 = 0.5;
+pub(super) const MIN_GAIN: f64 = 0.5;
 /// Sides of the squares tiling the neighbourhoods, in reaches: each neighbourhood is a 3 x 3
 /// block of squares of one side around its center.
 const TILE_SIDES: [f64; 2] = [0.25, 1.0];
 
 /// Whether `path` (an agent walk) is a detour for an object of reach `reach`, meters.
-fn is_detour(path: &[Vec2], reach: f64) -> bool {
+pub(super) fn is_detour(path: &[Vec2], reach: f64) -> bool {
     let (Some(a), Some(b)) = (path.first(), path.last()) else {
         return false;
     };
@@ -67,18 +67,18 @@ fn tiles(centers: &[Vec2], reach: f64) -> Vec<GoalRegion> {
 
 /// The length of the walk to carry `k`, carry `k` itself, the walk to carry `k + 1` and carry
 /// `k + 1`, meters: what relocating carry `k` changes before the rest is realised again.
-fn local(r: &Realised, k: usize) -> f64 {
+pub(super) fn local(r: &Realised, k: usize) -> f64 {
     r.steps[k..=k + 1].iter().map(walked).sum()
 }
 
 /// The length of a carry's walk and of the carry itself, meters.
-fn walked(s: &PickPlace) -> f64 {
+pub(super) fn walked(s: &PickPlace) -> f64 {
     length(&s.approach) + length(&s.carry)
 }
 
 /// A lower bound, meters, on the walk to and the carry of `object` from `state` to `place`:
 /// the agent must come within the object's reach, and the object must get to the place.
-fn next_bound(world: &World, state: &State, object: usize, place: Place) -> f64 {
+pub(super) fn next_bound(world: &World, state: &State, object: usize, place: Place) -> f64 {
     let at = state.objects[object];
     let reach = world.reach(object);
     let walk = ((state.agent - at).length() - reach).max(0.0);
@@ -93,7 +93,7 @@ fn next_bound(world: &World, state: &State, object: usize, place: Place) -> f64 
 }
 
 /// A hash of the positions in `states` (agent and objects, by their bits).
-fn fingerprint(states: &[State]) -> u64 {
+pub(super) fn fingerprint(states: &[State]) -> u64 {
     use std::hash::{Hash, Hasher};
     let mut h = std::collections::hash_map::DefaultHasher::new();
     for s in states {

@@ -144,6 +144,8 @@ pub fn realise_step(
         // A region: the place nearest the region's center that keeps the grasp.
         let z = match step.place {
             Place::At(z) => Some(z),
+            // Or, where the program finds none from there (the grasp may touch a wall at the
+            // pick, and its places in the region be a thin set), from the explicit free set.
             Place::InRegion(g) => keyframes::keyframes_from(
                 task.world(),
                 state,
@@ -152,6 +154,9 @@ pub fn realise_step(
                 state.objects[step.object] - offset,
                 Vec2::from(g.center),
             )
+            .or_else(|| {
+                keyframes::grasp_place_in_region(task.world(), state, step.object, g, offset)
+            })
             .map(|k| k.object_at),
             Place::Anywhere(_) => None,
         };

@@ -1,0 +1,233 @@
+//! The nudge pass: where the walk to a carry, or a later walk among the carries of the same
+//! object after it, is a detour and the next carry moves the same object, first move the object
+//! a little way, from a grasp the agent walks to directly, to an extreme place near where it
+//! stands; then one carry takes it where the two carries took it.
+//!
+//! An object standing in a corridor no wider than it and the agent together closes the
+//! corridor: the agent must walk round the whole scene to grasp it from the far side. Put down
+//! a few centimetres off, tight against a wall, it may leave exactly the agent's width free,
+//! and the agent steps past it instead. Such places are a thin set (the object touching one
+//! wall while the agent touches another at the place, from a grasp where the agent touched a
+//! wall at the pick), so they are taken from the explicit free sets
+//! ([`keyframes::free_set_keyframes`]): the vertices of the places that work with each grasp,
+//! in a square two reaches across around the object. The pass keeps the number of carries
+//! (two carries become a nudge and one carry); where the detour is this carry's own walk, only
+//! candidates that save half a reach between the two carries are realised to the end.
+use super::Optimizer;
+use super::passes::next_carries;
+use super::relocate::{MIN_GAIN, fingerprint, is_detour, local, next_bound, walked};
+use super::skeleton::Step;
+use crate::geometry::{Mover, Vec2};
+use crate::keyframes::{self, Keyframes, Place};
+use crate::motion::{self, CSpace};
+use crate::puzzle::GoalRegion;
+use crate::state::State;
+use crate::subproblem::PickPlace;
+
+/// Side of the square the nudged place is searched in, in reaches.
+const SQUARE: f64 = 2.0;
+/// Vertices of the places that work with one grasp, at most.
+const PER_GRASP: usize = 8;
+/// Keyframes from the free sets for one carry, at most.
+const MOST_KEYFRAMES: usize = 64;
+/// Merged carries from the free sets that are tried after one nudge, at most (those the
+/// keyframe program finds come first).
+const MERGED_CARRIES: usize = 4;
+/// Salt of the fingerprints this pass records, apart from the relocate pass's.
+const SALT: u64 = 0x6e75_6467_6521;
+
+/// Nudges before carries whose walk is a detour (see the module docs); how many were taken.
+pub(super) fn nudge(opt: &mut Optimizer<'_>) -> usize {
+    let mut accepted = 0;
+    let mut k = 0;
+    while k + 1 < opt.best.steps.len() && !opt.late() {
+        if nudge_carry(opt, k) {
+            accepted += 1;
+        }
+        k += 1;
+    }
+    accepted
+}
+
+/// [`nudge`] for carry `k`, whose next carry moves the same object; whether a shorter plan was
+/// taken.
+fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
+    let o = opt.best.steps[k].grasp.object;
+    if opt.best.steps[k + 1].grasp.object != o {
+        return false;
+    }
+    let world = opt.task.world();
+    let reach = world.reach(o);
+    // The detour is this carry's walk, or a later walk among the carries of the same object
+    // that follow it: a nudge at the start of the run lets all of them be planned again.
+    let here = is_detour(&opt.best.steps[k].approach, reach);
+    let later = opt.best.steps[k + 1..]
+        .iter()
+        .take_while(|s| s.grasp.object == o)
+        .any(|s| is_detour(&s.approach, reach));
+    if !here && !later {
+        return false;
+    }
+    let key = fingerprint(&opt.best.states[k..=k + 2]) ^ SALT;
+    if !opt.relocate_tried.insert(key) {
+        return false;
+    }
+    let state = opt.best.states[k].clone();
+    let side = SQUARE * reach;
+    let around = |z: Vec2| GoalRegion {
+        center: z.into(),
+        size: [side, side],
+        angle: 0.0,
+    };
+    let skeleton = opt.open_skeleton();
+    // The merged carry ends where the next one did, or anywhere near (its place was only a
+    // step on the way, and after a nudge the grasp that reaches it may be a thin set too).
+    let merged = skeleton[k + 1];
+    let near = match merged.place {
+        Place::At(z) => Place::InRegion(around(z)),
+        other => other,
+    };
+    let current = local(&opt.best, k);
+    let enough = current - MIN_GAIN * reach;
+    // All of them are tried, the nearest picks first: the nudge is there to spare the walk,
+    // and which extreme place opens the way is not known before the carries after it plan.
+    let nudges = sorted_keyframes(opt, &state, o, around(state.objects[o]));
+    for group in nudges.chunk_by(|a, b| a.grasp.offset == b.grasp.offset) {
+        // The nudge's walk must be direct; it is the same for every place of one grasp.
+        let Some(walk) = approach(opt, &state, group[0].pick) else {
+            continue;
+        };
+        if is_detour(&walk, reach) {
+            continue;
+        }
+        for f in group {
+            if opt.late() {
+                return false;
+            }
+            let Some((pp, after)) = carry(opt, &state, f, &walk) else {
+                continue;
+            };
+            // Where the detour is this carry's walk, the nudge and the merged carry must save
+            // it between them; a later detour is judged on the whole plan, by the offer.
+            let bound = walked(&pp) + next_bound(world, &after, o, merged.place);
+            if here && bound >= enough {
+                continue;
+            }
+            let gains = |second: &PickPlace| !here || walked(&pp) + walked(second) < enough;
+            let mut seconds = next_carries(
+                opt,
+                &after,
+                Step {
+                    grasp: None,
+                    ..merged
+                },
+            );
+            seconds.retain(|s| gains(&s.0));
+            let first = (pp.clone(), after.clone());
+            let rest = &skeleton[k + 2..];
+            for second in seconds {
+                if opt.late() {
+                    return false;
+                }
+                if opt.try_pair(k, first.clone(), second, rest) {
+                    return true;
+                }
+            }
+            // Then the free sets' grasps (those the program finds may not be the ones the
+            // nudge left reachable), planned only where the straight-line bound gains.
+            let Place::InRegion(g) = near else {
+                continue;
+            };
+            let agent = after.agent;
+            let mut found = 0;
+            for e in sorted_keyframes(opt, &after, o, g) {
+                if found >= MERGED_CARRIES || opt.late() {
+                    break;
+                }
+                let line = (e.pick - agent).length() + (e.place - e.pick).length();
+                if here && walked(&pp) + line >= enough {
+                    continue;
+                }
+                if let Some(a) = approach(opt, &after, e.pick)
+                    && let Some(second) = carry(opt, &after, &e, &a)
+                    && gains(&second.0)
+                {
+                    found += 1;
+                    if opt.try_pair(k, first.clone(), second, rest) {
+                        return true;
+                    }
+                }
+            }
+        }
+    }
+    false
+}
+
+/// Keyframes of moving `object` from `state` into `region` from its explicit free sets
+/// ([`keyframes::free_set_keyframes`]), the nearest picks first; those of one grasp stay
+/// together, in the order the free sets give them.
+fn sorted_keyframes(
+    opt: &Optimizer<'_>,
+    state: &State,
+    object: usize,
+    region: GoalRegion,
+) -> Vec<Keyframes> {
+    let world = opt.task.world();
+    let mut found =
+        keyframes::free_set_keyframes(world, state, object, region, PER_GRASP, MOST_KEYFRAMES);
+    let agent = state.agent;
+    found.sort_by(|a, b| {
+        (a.pick - agent)
+            .length()
+            .total_cmp(&(b.pick - agent).length())
+    });
+    found
+}
+
+/// The agent's walk from where it stands in `state` to `pick`, if it has a path.
+fn approach(opt: &mut Optimizer<'_>, state: &State, pick: Vec2) -> Option<Vec<Vec2>> {
+    opt.stats.motion_queries += 1;
+    motion::plan(
+        opt.task.world(),
+        &state.objects,
+        Mover::Free,
+        state.agent,
+        pick,
+        &opt.cfg.sub.motion,
+        &opt.stop,
+        &mut opt.rng,
+    )
+    .ok()
+}
+
+/// The carry of keyframes `f` from `state`, after the walk `approach` to its pick, and the
+/// configuration it ends in, if the carry has a path.
+fn carry(
+    opt: &mut Optimizer<'_>,
+    state: &State,
+    f: &Keyframes,
+    approach: &[Vec2],
+) -> Option<(PickPlace, State)> {
+    let mover = Mover::Carry(f.grasp);
+    let cs = CSpace::new(opt.task.world(), &state.objects, mover);
+    opt.stats.motion_queries += 1;
+    let path = motion::plan_in(
+        &cs,
+        mover,
+        f.pick,
+        f.place,
+        &opt.cfg.sub.motion,
+        &opt.stop,
+        &mut opt.rng,
+    )
+    .ok()?;
+    let next = state.with_moved(f.grasp.object, f.object_at, f.place);
+    Some((
+        PickPlace {
+            grasp: f.grasp,
+            approach: approach.to_vec(),
+            carry: path,
+        },
+        next,
+    ))
+}
