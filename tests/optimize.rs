@@ -114,13 +114,13 @@ fn a_walk_round_the_wall_is_taken_out_by_relocating_a_carry() {
 
 #[test]
 fn a_cube_tucked_across_a_ring_corridor_is_nudged_so_the_agent_steps_past_it() {
-    // ring-tucked-35: the cube closes the ring corridor at its corner. At this seed the settled
-    // plan walks round the ring twice, to pull the cube from the west and then to push it from
-    // the east. The nudge puts it down 13 cm off, against the inner walls, from a grasp where
-    // the agent touches the outer wall: the agent then passes east of it with 2 cm to spare
-    // and pushes it the whole way along the south corridor.
+    // ring-tucked-35: the cube closes the ring corridor at its corner. At this seed the plan
+    // the other passes settle in walks round the ring twice between its three carries (31.4 m).
+    // The nudge puts the cube down 13 cm off, against the inner walls, from a grasp where the
+    // agent touches the outer wall: the agent then passes east of it with 2 cm to spare and
+    // pushes it the whole way along the south corridor.
     let p = load("ring-tucked-35");
-    let seed = 7175598656808505375;
+    let seed = 11602311767078914397;
     let mut search = ForwardSearch::new(p.clone(), SearchConfig::default(), seed);
     let status = search
         .run(Some(Instant::now() + Duration::from_secs(120)), |_| {})

@@ -70,26 +70,7 @@ pub(super) fn exact_keyframes(
     let c = state.objects[object];
     let shape = w.object_shape(object);
     let agent = w.agent_shape();
-    let mover = Mover::Carry(Grasp {
-        object,
-        offset: Vec2::ZERO,
-    });
-    // Only obstacles that can meet the agent within a reach of the object at the pick, or
-    // within a reach of the region at the place, or the object in the region, count.
-    let (reach, middle) = (w.reach(object), (lo + hi) / 2.0);
-    let mut agent_obs = Vec::new();
-    let mut object_obs = Vec::new();
-    for (id, o, at) in w.obstacles(&state.objects, mover) {
-        let r = o.bounding_radius() + 1e-6;
-        let (to_pick, to_region) = ((at - c).length(), (at - middle).length());
-        if to_pick <= r + agent.radius() + reach || to_region <= r + agent.radius() + reach + extent
-        {
-            agent_obs.push(CObstacle::of(agent, Vec2::ZERO, o, at, id));
-        }
-        if to_region <= r + shape.bounding_radius() + extent {
-            object_obs.push(CObstacle::of(shape, Vec2::ZERO, o, at, id));
-        }
-    }
+    let (agent_obs, object_obs) = near_obstacles(prob, (lo + hi) / 2.0, extent);
     let core: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| v + c).collect();
     let curve = rounded_outline(&core, shape.radius() + agent.radius());
     let grasps = match picks {
@@ -121,6 +102,65 @@ pub(super) fn exact_keyframes(
                 taken += 1;
                 push_distinct(&mut out, k);
             }
+        }
+    }
+    out
+}
+
+/// The C-obstacles that can matter for `prob` (see [`exact_keyframes`]): of the agent, those
+/// within a reach of the object at the pick or of the place region (center `middle`,
+/// half-diagonal `extent`, meters) at the place; of the object, those that can meet it in the
+/// region.
+fn near_obstacles(prob: &Problem, middle: Vec2, extent: f64) -> (Vec<CObstacle>, Vec<CObstacle>) {
+    let w = prob.world;
+    let c = prob.state.objects[prob.object];
+    let (shape, agent) = (w.object_shape(prob.object), w.agent_shape());
+    let mover = Mover::Carry(Grasp {
+        object: prob.object,
+        offset: Vec2::ZERO,
+    });
+    let reach = w.reach(prob.object);
+    let mut agent_obs = Vec::new();
+    let mut object_obs = Vec::new();
+    for (id, o, at) in w.obstacles(&prob.state.objects, mover) {
+        let r = o.bounding_radius() + 1e-6;
+        let (to_pick, to_region) = ((at - c).length(), (at - middle).length());
+        if to_pick <= r + agent.radius() + reach || to_region <= r + agent.radius() + reach + extent
+        {
+            agent_obs.push(CObstacle::of(agent, Vec2::ZERO, o, at, id));
+        }
+        if to_region <= r + shape.bounding_radius() + extent {
+            object_obs.push(CObstacle::of(shape, Vec2::ZERO, o, at, id));
+        }
+    }
+    (agent_obs, object_obs)
+}
+
+/// Feasible keyframes for putting the object of `prob` down at the point `z`, from the
+/// explicit free set of its grasps, at most `limit`: the agent positions touching the object
+/// where the agent is free at the pick and, shifted by the carry `z - c`, at the place. Their
+/// free arcs' ends (where the agent touches something at the pick or at the place) come first,
+/// then points 5 cm apart round the object. A grasp is found whenever the set is not empty,
+/// however thin.
+pub(super) fn exact_point_keyframes(prob: &Problem, z: Vec2, limit: usize) -> Vec<Keyframes> {
+    let w = prob.world;
+    let c = prob.state.objects[prob.object];
+    let (shape, agent) = (w.object_shape(prob.object), w.agent_shape());
+    let (agent_obs, _) = near_obstacles(prob, z, 0.0);
+    let core: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| v + c).collect();
+    let curve = rounded_outline(&core, shape.radius() + agent.radius());
+    // The agent at p + (z - c) hits an obstacle exactly where p hits it shifted by c - z.
+    let mut obs = Shifted::each(&agent_obs, Vec2::ZERO);
+    obs.extend(Shifted::each(&agent_obs, c - z));
+    let (mut grasps, samples) = free_curve_points(&curve, &obs, SHRINK, GRASP_SPACING);
+    grasps.extend(samples);
+    let mut out = Vec::new();
+    for p in grasps.into_iter().take(MOST_GRASPS) {
+        if out.len() >= limit {
+            break;
+        }
+        if let Some(k) = prob.feasible(p, z) {
+            push_distinct(&mut out, k);
         }
     }
     out

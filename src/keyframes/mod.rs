@@ -464,6 +464,22 @@ pub fn free_set_keyframes(
     )
 }
 
+/// Feasible keyframes for putting `object` down at the point `z` from `state`, from the
+/// explicit free set of its grasps (the agent free at the pick and at the place): a grasp
+/// whenever one exists among the ends of the free arcs and points 5 cm apart, at most `limit`.
+/// The search leaves point places to the program; this is for re-planning a carry whose grasp
+/// window is thin (the agent boxed in beside the object) where the program finds none.
+pub fn exact_point_keyframes(
+    world: &World,
+    state: &State,
+    object: usize,
+    z: Vec2,
+    limit: usize,
+) -> Vec<Keyframes> {
+    let prob = Problem::new(world, state, object, Place::At(z));
+    exact::exact_point_keyframes(&prob, z, limit)
+}
+
 /// A place in region `g` (at most [`EXACT_EXTENT`] reaches across) for `object`, carried from
 /// `state` with grasp `offset` (the object rides at `agent + offset`), from the explicit free
 /// set of the places that work with that grasp: one whenever that set is not empty, however

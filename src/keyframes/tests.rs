@@ -98,3 +98,43 @@ fn a_region_whose_places_with_the_agent_are_one_point_gets_that_point() {
         assert!(found.is_empty(), "{found:?}");
     }
 }
+
+#[test]
+fn a_point_place_whose_grasps_are_one_point_gets_that_grasp() {
+    for (angle, offset) in [
+        (17f64.to_radians(), [0.0137, -0.2]),
+        (30f64.to_radians(), [-0.2213, 0.1]),
+    ] {
+        // Pushed 0.1 m west, the cube is held only from B, by an agent at x 0.3 at the pick
+        // (touching the end wall) and so at x 0.2 at the place (touching the block): one grasp.
+        let task = Task::new(corner(angle, offset));
+        let (world, state, cube) = (task.world(), task.start(), task.goal_object());
+        let local = |p: Vec2| {
+            let q = p - Vec2::from(offset);
+            let (s, c) = angle.sin_cos();
+            Vec2::new(c * q.x + s * q.y, -s * q.x + c * q.y)
+        };
+        let z = Vec2::from(placed([0.25, -0.1], angle, offset));
+        let found = exact_point_keyframes(world, &state, cube, z, 4);
+        assert!(!found.is_empty(), "angle {angle}: no keyframes");
+        for k in &found {
+            assert!(
+                (local(k.pick) - Vec2::new(0.3, 0.25)).length() < 1e-4,
+                "{k:?}"
+            );
+            assert!((k.object_at - z).length() < 1e-9);
+            let m = Mover::Carry(k.grasp);
+            for at in [k.pick, k.place] {
+                assert!(
+                    world
+                        .penetration_beyond(&state.objects, m, at, STRICT)
+                        .is_none()
+                );
+            }
+        }
+        // Half a millimetre further west, no grasp works.
+        let z = Vec2::from(placed([0.2495, -0.1], angle, offset));
+        let found = exact_point_keyframes(world, &state, cube, z, 4);
+        assert!(found.is_empty(), "{found:?}");
+    }
+}

@@ -130,7 +130,8 @@ pub fn realise(
 }
 
 /// One step from `state`: with its grasp where it has one and that grasp's paths exist, else
-/// with any grasp the keyframe program finds for the same place.
+/// with any grasp the keyframe program finds for the same place, else, for a point place, with
+/// a grasp from the explicit free set of its grasps.
 pub fn realise_step(
     task: &Task,
     state: &State,
@@ -172,8 +173,25 @@ pub fn realise_step(
         place: step.place,
         grasp: None,
     };
-    sub_solve(task, state, g, cfg, stop, rng, stats).ok()
+    if let Ok(done) = sub_solve(task, state, g, cfg, stop, rng, stats) {
+        return Some(done);
+    }
+    // A point place whose grasps the program missed: they may be a thin set.
+    let Place::At(z) = step.place else {
+        return None;
+    };
+    let world = task.world();
+    keyframes::exact_point_keyframes(world, state, step.object, z, EXACT_GRASPS)
+        .into_iter()
+        .find_map(|k| {
+            let offset = k.grasp.offset;
+            with_grasp(task, state, step.object, z, offset, cfg, stop, rng, stats)
+        })
 }
+
+/// Grasps from the explicit free set a point place is re-planned with at most, where the
+/// keyframe program finds none that plans.
+const EXACT_GRASPS: usize = 4;
 
 /// Object `object` carried to `place` with the given grasp offset: the approach to
 /// `object - offset` and the carry to `place - offset`, both planned; `None` if either has no
