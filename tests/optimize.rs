@@ -24,8 +24,8 @@ fn load(name: &str) -> Puzzle {
         .puzzle
 }
 
-/// The search's plan for `puzzle` at `seed`, and the optimizer's result on it.
-fn solve_and_optimize(puzzle: &Puzzle, seed: u64) -> (Plan, Optimized) {
+/// The search that solved `puzzle` at `seed`, and its plan.
+fn solved(puzzle: &Puzzle, seed: u64) -> (ForwardSearch, Plan) {
     let mut search = ForwardSearch::new(puzzle.clone(), SearchConfig::default(), seed);
     let status = search
         .run(Some(Instant::now() + Duration::from_secs(120)), |_| {})
@@ -33,6 +33,12 @@ fn solve_and_optimize(puzzle: &Puzzle, seed: u64) -> (Plan, Optimized) {
     let Status::Solved(raw) = status else {
         panic!("{} is solved at seed {seed}: {status:?}", puzzle.name)
     };
+    (search, raw)
+}
+
+/// The search's plan for `puzzle` at `seed`, and the optimizer's result on it.
+fn solve_and_optimize(puzzle: &Puzzle, seed: u64) -> (Plan, Optimized) {
+    let (search, raw) = solved(puzzle, seed);
     let o = optimize_found(&search, &raw, seed, None);
     (raw, o)
 }
@@ -72,13 +78,7 @@ fn a_walk_round_the_wall_is_taken_out_by_relocating_a_carry() {
     // Relocating that carry (a place a few centimetres off) opens the short way.
     let p = load("wall-regrasp");
     let seed = 3067094964475826984;
-    let mut search = ForwardSearch::new(p.clone(), SearchConfig::default(), seed);
-    let status = search
-        .run(Some(Instant::now() + Duration::from_secs(120)), |_| {})
-        .clone();
-    let Status::Solved(raw) = status else {
-        panic!("wall-regrasp is solved at seed {seed}: {status:?}")
-    };
+    let (search, raw) = solved(&p, seed);
     let cfg = OptimizeConfig::with_sub(search.config().sub);
     let without = optimize(
         search.task(),
@@ -121,13 +121,7 @@ fn a_cube_tucked_across_a_ring_corridor_is_nudged_so_the_agent_steps_past_it() {
     // pushes it the whole way along the south corridor.
     let p = load("ring-tucked-35");
     let seed = 11602311767078914397;
-    let mut search = ForwardSearch::new(p.clone(), SearchConfig::default(), seed);
-    let status = search
-        .run(Some(Instant::now() + Duration::from_secs(120)), |_| {})
-        .clone();
-    let Status::Solved(raw) = status else {
-        panic!("ring-tucked-35 is solved at seed {seed}: {status:?}")
-    };
+    let (search, raw) = solved(&p, seed);
     let cfg = OptimizeConfig::with_sub(search.config().sub);
     let run = |nudge| {
         let o = optimize(

@@ -12,6 +12,26 @@ fn placed(p: [f64; 2], angle: f64, offset: [f64; 2]) -> [f64; 2] {
     ]
 }
 
+/// `p` in the frame `placed` maps from: turned back by `angle` after moving back by `offset`.
+fn local(p: Vec2, angle: f64, offset: [f64; 2]) -> Vec2 {
+    let q = p - Vec2::from(offset);
+    let (s, c) = angle.sin_cos();
+    Vec2::new(c * q.x + s * q.y, -s * q.x + c * q.y)
+}
+
+/// Asserts that the agent, carrying with `k`'s grasp, is free at `k`'s pick and place.
+fn assert_free(world: &World, state: &State, k: &Keyframes) {
+    let m = Mover::Carry(k.grasp);
+    for at in [k.pick, k.place] {
+        assert!(
+            world
+                .penetration_beyond(&state.objects, m, at, STRICT)
+                .is_none(),
+            "{k:?}"
+        );
+    }
+}
+
 /// The free cube's arena with a corner of two corridors, turned by `angle` and moved by
 /// `offset` (in its own frame): corridor A runs west, exactly as high as the cube (0.3 m,
 /// y -0.25..0.05), so the agent (0.4 m) never fits in it; corridor B (x 0..0.5) leads down into
@@ -73,25 +93,16 @@ fn a_region_whose_places_with_the_agent_are_one_point_gets_that_point() {
         let (task, region, found) = in_region(angle, offset, [0.15, -0.1]);
         assert!(!found.is_empty(), "angle {angle}: no keyframes");
         let (world, state) = (task.world(), task.start());
-        let local = |p: Vec2| {
-            let q = p - Vec2::from(offset);
-            let (s, c) = angle.sin_cos();
-            Vec2::new(c * q.x + s * q.y, -s * q.x + c * q.y)
-        };
         for k in &found {
-            let (z, p) = (local(k.object_at), local(k.pick));
+            let (z, p) = (
+                local(k.object_at, angle, offset),
+                local(k.pick, angle, offset),
+            );
             assert!((z.x - 0.25).abs() < 1e-4, "{z:?}");
             assert!((-0.1 - 1e-4..=1e-4).contains(&z.y), "{z:?}");
             assert!((p - Vec2::new(0.3, 0.25)).length() < 1e-4, "{p:?}");
             assert!(region.contains(k.object_at.to_array()));
-            let m = Mover::Carry(k.grasp);
-            for at in [k.pick, k.place] {
-                assert!(
-                    world
-                        .penetration_beyond(&state.objects, m, at, STRICT)
-                        .is_none()
-                );
-            }
+            assert_free(world, &state, k);
         }
         // A region 0.5 mm short of that place has none.
         let (_, _, found) = in_region(angle, offset, [0.1495, -0.1]);
@@ -109,28 +120,16 @@ fn a_point_place_whose_grasps_are_one_point_gets_that_grasp() {
         // (touching the end wall) and so at x 0.2 at the place (touching the block): one grasp.
         let task = Task::new(corner(angle, offset));
         let (world, state, cube) = (task.world(), task.start(), task.goal_object());
-        let local = |p: Vec2| {
-            let q = p - Vec2::from(offset);
-            let (s, c) = angle.sin_cos();
-            Vec2::new(c * q.x + s * q.y, -s * q.x + c * q.y)
-        };
         let z = Vec2::from(placed([0.25, -0.1], angle, offset));
         let found = exact_point_keyframes(world, &state, cube, z, 4);
         assert!(!found.is_empty(), "angle {angle}: no keyframes");
         for k in &found {
             assert!(
-                (local(k.pick) - Vec2::new(0.3, 0.25)).length() < 1e-4,
+                (local(k.pick, angle, offset) - Vec2::new(0.3, 0.25)).length() < 1e-4,
                 "{k:?}"
             );
             assert!((k.object_at - z).length() < 1e-9);
-            let m = Mover::Carry(k.grasp);
-            for at in [k.pick, k.place] {
-                assert!(
-                    world
-                        .penetration_beyond(&state.objects, m, at, STRICT)
-                        .is_none()
-                );
-            }
+            assert_free(world, &state, k);
         }
         // Half a millimetre further west, no grasp works.
         let z = Vec2::from(placed([0.2495, -0.1], angle, offset));

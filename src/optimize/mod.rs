@@ -12,7 +12,8 @@
 //!    where that still works and with any grasp to the same place otherwise;
 //! 2. **merge** a run of consecutive carries of one object into one carry, longest run first
 //!    (a chain of regrasps becomes as few as plan), or a carry with a later carry of the same
-//!    object (the first carry takes the object where the later one put it); and **split**
+//!    object (the first carry takes the object where the later one put it, or the carries
+//!    between come first and the later one takes the object from where it stood); and **split**
 //!    three consecutive carries of one object into two: the first takes the object to a place
 //!    it passes on the other two, one carry with any grasp takes it on from there;
 //! 3. **place**: cut a carry short, for a carry whose object is carried again later: the object
@@ -34,7 +35,8 @@
 //! whose walk is a detour and whose object the next carry moves again becomes a small move to
 //! an extreme place near the object, from a grasp reached directly, and one carry for the two
 //! ([`nudge`]); after a nudge is taken the passes run again (at most twice as many rounds in
-//! all). The fourth pass runs once, in plan order. Paths are planned by the same motion planner as the search's
+//! all). The fourth pass runs once, in plan order. Paths are planned by the same motion planner
+//! as the search's
 //! ([`crate::motion`]). One seeded RNG drives the keyframe program: the same plan and seed give
 //! the same result. The result is never worse than the input: pick-places never increase, and
 //! the length never exceeds the input's.

@@ -15,7 +15,9 @@
 //! candidates that save half a reach between the two carries are realised to the end.
 use super::Optimizer;
 use super::passes::next_carries;
-use super::relocate::{MIN_GAIN, fingerprint, is_detour, local, next_bound, walked};
+use super::relocate::{
+    MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local, next_bound, walked,
+};
 use super::skeleton::Step;
 use crate::geometry::{Mover, Vec2};
 use crate::keyframes::{self, Keyframes, Place};
@@ -38,15 +40,7 @@ const SALT: u64 = 0x6e75_6467_6521;
 
 /// Nudges before carries whose walk is a detour (see the module docs); how many were taken.
 pub(super) fn nudge(opt: &mut Optimizer<'_>) -> usize {
-    let mut accepted = 0;
-    let mut k = 0;
-    while k + 1 < opt.best.steps.len() && !opt.late() {
-        if nudge_carry(opt, k) {
-            accepted += 1;
-        }
-        k += 1;
-    }
-    accepted
+    each_carry_with_next(opt, nudge_carry)
 }
 
 /// [`nudge`] for carry `k`, whose next carry moves the same object; whether a shorter plan was

@@ -108,10 +108,19 @@ pub(super) fn fingerprint(states: &[State]) -> u64 {
 /// Relocates carries whose walk, or the next carry's walk, is a detour (see the module docs);
 /// how many relocations were taken.
 pub(super) fn relocate(opt: &mut Optimizer<'_>) -> usize {
+    each_carry_with_next(opt, relocate_carry)
+}
+
+/// Calls `change` for every carry `k` of the best plan that has a carry after it, in plan order
+/// (on the best plan as each call leaves it), until the deadline; how many calls changed it.
+pub(super) fn each_carry_with_next(
+    opt: &mut Optimizer<'_>,
+    change: fn(&mut Optimizer<'_>, usize) -> bool,
+) -> usize {
     let mut accepted = 0;
     let mut k = 0;
     while k + 1 < opt.best.steps.len() && !opt.late() {
-        if relocate_carry(opt, k) {
+        if change(opt, k) {
             accepted += 1;
         }
         k += 1;
