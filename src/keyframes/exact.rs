@@ -31,9 +31,8 @@ const MOST_GRASPS: usize = 96;
 /// Feasible keyframes for `prob` from the explicit free sets (see the module doc), at most
 /// `limit`, in the order of the grasps above (or only from the agent positions `picks`, where
 /// given), and for each grasp the first `per_grasp` vertices of its free places that pass; none
-/// for a point place. Regions larger than
-/// `max_extent` meters across (half-diagonal) are left to the program: their free sets are
-/// seldom thin.
+/// for a point place. Regions larger than `max_extent` meters across (half-diagonal) are left
+/// to the program: their free sets are seldom thin.
 pub(super) fn exact_keyframes(
     prob: &Problem,
     limit: usize,
@@ -71,11 +70,11 @@ pub(super) fn exact_keyframes(
     let shape = w.object_shape(object);
     let agent = w.agent_shape();
     let (agent_obs, object_obs) = near_obstacles(prob, (lo + hi) / 2.0, extent);
-    let core: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| v + c).collect();
-    let curve = rounded_outline(&core, shape.radius() + agent.radius());
     let grasps = match picks {
         Some(picks) => picks.to_vec(),
         None => {
+            let core: Vec<Vec2> = shape.core_vertices().into_iter().map(|v| v + c).collect();
+            let curve = rounded_outline(&core, shape.radius() + agent.radius());
             let agent_here = Shifted::each(&agent_obs, Vec2::ZERO);
             let (mut grasps, samples) =
                 free_curve_points(&curve, &agent_here, SHRINK, GRASP_SPACING);

@@ -18,10 +18,9 @@ use super::passes::next_carries;
 use super::relocate::{
     MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local, next_bound, walked,
 };
-use super::skeleton::Step;
-use crate::geometry::{Mover, Vec2};
+use super::skeleton::{self, Step};
+use crate::geometry::Vec2;
 use crate::keyframes::{self, Keyframes, Place};
-use crate::motion::{self, CSpace};
 use crate::puzzle::GoalRegion;
 use crate::state::State;
 use crate::subproblem::PickPlace;
@@ -178,50 +177,39 @@ fn sorted_keyframes(
     found
 }
 
-/// The agent's walk from where it stands in `state` to `pick`, if it has a path.
+/// [`skeleton::walk`] with the optimizer's settings.
 fn approach(opt: &mut Optimizer<'_>, state: &State, pick: Vec2) -> Option<Vec<Vec2>> {
-    opt.stats.motion_queries += 1;
-    motion::plan(
-        opt.task.world(),
-        &state.objects,
-        Mover::Free,
-        state.agent,
+    let cfg = &opt.cfg.sub;
+    skeleton::walk(
+        opt.task,
+        state,
         pick,
-        &opt.cfg.sub.motion,
+        cfg,
         &opt.stop,
         &mut opt.rng,
+        &mut opt.stats,
     )
-    .ok()
 }
 
-/// The carry of keyframes `f` from `state`, after the walk `approach` to its pick, and the
-/// configuration it ends in, if the carry has a path.
+/// The carry of keyframes `f` from `state` after the walk `approach` to its pick
+/// ([`skeleton::carry_after`]).
 fn carry(
     opt: &mut Optimizer<'_>,
     state: &State,
     f: &Keyframes,
     approach: &[Vec2],
 ) -> Option<(PickPlace, State)> {
-    let mover = Mover::Carry(f.grasp);
-    let cs = CSpace::new(opt.task.world(), &state.objects, mover);
-    opt.stats.motion_queries += 1;
-    let path = motion::plan_in(
-        &cs,
-        mover,
-        f.pick,
-        f.place,
-        &opt.cfg.sub.motion,
-        &opt.stop,
-        &mut opt.rng,
+    let (cfg, walk) = (&opt.cfg.sub, approach.to_vec());
+    let (stop, rng, stats) = (&opt.stop, &mut opt.rng, &mut opt.stats);
+    skeleton::carry_after(
+        opt.task,
+        state,
+        f.grasp,
+        f.object_at,
+        walk,
+        cfg,
+        stop,
+        rng,
+        stats,
     )
-    .ok()?;
-    let next = state.with_moved(f.grasp.object, f.object_at, f.place);
-    Some((
-        PickPlace {
-            grasp: f.grasp,
-            approach: approach.to_vec(),
-            carry: path,
-        },
-        next,
-    ))
 }

@@ -208,25 +208,56 @@ pub fn with_grasp(
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Option<(PickPlace, State)> {
-    let world = task.world();
-    let grasp = Grasp { object, offset };
     let pick = state.objects[object] - offset;
-    let at = place - offset;
+    let approach = walk(task, state, pick, cfg, stop, rng, stats)?;
+    let grasp = Grasp { object, offset };
+    carry_after(task, state, grasp, place, approach, cfg, stop, rng, stats)
+}
+
+/// The agent's walk from where it stands in `state` to `to`, if it has a path.
+pub fn walk(
+    task: &Task,
+    state: &State,
+    to: Vec2,
+    cfg: &SubSolveConfig,
+    stop: &Stop,
+    rng: &mut impl Rng,
+    stats: &mut SubStats,
+) -> Option<Vec<Vec2>> {
     stats.motion_queries += 1;
-    let approach = motion::plan(
-        world,
+    motion::plan(
+        task.world(),
         &state.objects,
         Mover::Free,
         state.agent,
-        pick,
+        to,
         &cfg.motion,
         stop,
         rng,
     )
-    .ok()?;
+    .ok()
+}
+
+/// The carry with `grasp` from `state` to `place` (the object's center), after the walk
+/// `approach` to the pick, and the configuration it ends in; `None` if the carry has no path.
+#[allow(clippy::too_many_arguments)]
+pub fn carry_after(
+    task: &Task,
+    state: &State,
+    grasp: Grasp,
+    place: Vec2,
+    approach: Vec<Vec2>,
+    cfg: &SubSolveConfig,
+    stop: &Stop,
+    rng: &mut impl Rng,
+    stats: &mut SubStats,
+) -> Option<(PickPlace, State)> {
+    let (object, offset) = (grasp.object, grasp.offset);
+    let pick = state.objects[object] - offset;
+    let at = place - offset;
     stats.motion_queries += 1;
     let mover = Mover::Carry(grasp);
-    let cs = CSpace::new(world, &state.objects, mover);
+    let cs = CSpace::new(task.world(), &state.objects, mover);
     let carry = motion::plan_in(&cs, mover, pick, at, &cfg.motion, stop, rng).ok()?;
     let next = state.with_moved(object, place, at);
     Some((
