@@ -57,6 +57,23 @@ fn assert_no_worse(puzzle: &Puzzle, raw: &Plan, o: &Optimized) {
     assert!(o.optimized.length <= o.raw.length + 1e-6, "{o:?}");
 }
 
+/// The optimizer's results on the search's plan for `puzzle` at `seed` with one pass off and on
+/// (`switch` turns it off or on in the search's settings), each checked by [`assert_no_worse`].
+fn off_and_on(
+    puzzle: &Puzzle,
+    seed: u64,
+    switch: fn(OptimizeConfig, bool) -> OptimizeConfig,
+) -> (Optimized, Optimized) {
+    let (search, raw) = solved(puzzle, seed);
+    let cfg = OptimizeConfig::with_sub(search.config().sub);
+    let run = |on| {
+        let o = optimize(search.task(), &raw, &switch(cfg, on), seed, None);
+        assert_no_worse(puzzle, &raw, &o);
+        o
+    };
+    (run(false), run(true))
+}
+
 #[test]
 fn optimized_plans_validate_and_are_never_worse() {
     for (name, seed) in [
@@ -120,21 +137,10 @@ fn a_cube_tucked_across_a_ring_corridor_is_nudged_so_the_agent_steps_past_it() {
     // agent touches the outer wall: the agent then passes east of it with 2 cm to spare and
     // pushes it the whole way along the south corridor.
     let p = load("ring-tucked-35");
-    let seed = 11602311767078914397;
-    let (search, raw) = solved(&p, seed);
-    let cfg = OptimizeConfig::with_sub(search.config().sub);
-    let run = |nudge| {
-        let o = optimize(
-            search.task(),
-            &raw,
-            &OptimizeConfig { nudge, ..cfg },
-            seed,
-            None,
-        );
-        assert_no_worse(&p, &raw, &o);
-        o
-    };
-    let (without, with) = (run(false), run(true));
+    let (without, with) = off_and_on(&p, 11602311767078914397, |c, nudge| OptimizeConfig {
+        nudge,
+        ..c
+    });
     assert!(with.optimized.carries <= without.optimized.carries);
     // A walk round the ring is more than 10 m; the nudged plan has none.
     assert!(
@@ -149,6 +155,26 @@ fn a_cube_tucked_across_a_ring_corridor_is_nudged_so_the_agent_steps_past_it() {
     };
     let moved = Vec2::from(*path.last().expect("a path")) - Vec2::from(path[0]);
     assert!(moved.length() < 0.39, "{moved:?}");
+}
+
+#[test]
+fn a_chain_of_regrasps_round_a_corner_is_split_through_extreme_places() {
+    // maze-hard: the box is pulled round the corner into the goal room in steps of a few
+    // centimetres, one regrasp each. At this seed the other passes settle at 9 pick-places;
+    // the split through the extreme places of the box's free sets (the box against one wall,
+    // the agent against another) takes a step or more out of the chain each time.
+    let p = load("maze-hard");
+    let (without, with) = off_and_on(&p, 1547770354032021641, |c, split_free| OptimizeConfig {
+        split_free,
+        ..c
+    });
+    assert!(
+        with.optimized.carries + 2 <= without.optimized.carries,
+        "split: {:?}, without: {:?}",
+        with.optimized,
+        without.optimized
+    );
+    assert!(with.accepted[1] > without.accepted[1]);
 }
 
 #[test]

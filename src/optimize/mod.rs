@@ -35,16 +35,19 @@
 //! whose walk is a detour and whose object the next carry moves again becomes a small move to
 //! an extreme place near the object, from a grasp reached directly, and one carry for the two
 //! ([`nudge`]); after a nudge is taken the passes run again (at most twice as many rounds in
-//! all). The fourth pass runs once, in plan order. Paths are planned by the same motion planner
+//! all); where no nudge is taken, the split pass through extreme places ([`split`]) in the same
+//! way. The fourth pass runs once, in plan order. Paths are planned by the same motion planner
 //! as the search's
 //! ([`crate::motion`]). One seeded RNG drives the keyframe program: the same plan and seed give
 //! the same result. The result is never worse than the input: pick-places never increase, and
 //! the length never exceeds the input's.
 
+mod free_places;
 pub mod nudge;
 mod passes;
 pub mod relocate;
 pub mod skeleton;
+pub mod split;
 
 use std::time::{Duration, Instant};
 
@@ -74,6 +77,8 @@ pub struct OptimizeConfig {
     pub relocate: bool,
     /// Whether settled plans get the nudge pass ([`nudge`]).
     pub nudge: bool,
+    /// Whether settled plans get the split through extreme places ([`split`]).
+    pub split_free: bool,
 }
 
 impl OptimizeConfig {
@@ -89,6 +94,7 @@ impl OptimizeConfig {
             rounds: 4,
             relocate: true,
             nudge: true,
+            split_free: true,
         }
     }
 }
@@ -305,7 +311,7 @@ pub fn optimize_until(
     let mut rounds = 0;
     loop {
         let removed = passes::remove(&mut opt);
-        let merged = passes::merge(&mut opt) + passes::split(&mut opt);
+        let merged = passes::merge(&mut opt) + split::split(&mut opt);
         let mut placed = passes::place(&mut opt);
         if cfg.relocate {
             placed += relocate::relocate(&mut opt);
@@ -322,13 +328,22 @@ pub fn optimize_until(
         }
         // Settled (or out of rounds): nudges change the plan's skeleton more than the passes
         // above, so they come only now, and the passes run again after one is taken.
-        let nudged = if cfg.nudge && rounds < 2 * cfg.rounds {
+        let more = rounds < 2 * cfg.rounds;
+        let nudged = if cfg.nudge && more {
             nudge::nudge(&mut opt)
         } else {
             0
         };
         accepted[2] += nudged;
-        if nudged == 0 || opt.late() {
+        // Then runs of regrasps through the extreme places of their free sets, which likewise
+        // take the plan's course away from what the passes above would still find.
+        let split = if cfg.split_free && nudged == 0 && more && !opt.late() {
+            split::split_by_free_places(&mut opt)
+        } else {
+            0
+        };
+        accepted[1] += split;
+        if nudged + split == 0 || opt.late() {
             break;
         }
     }

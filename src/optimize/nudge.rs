@@ -9,28 +9,23 @@
 //! and the agent steps past it instead. Such places are a thin set (the object touching one
 //! wall while the agent touches another at the place, from a grasp where the agent touched a
 //! wall at the pick), so they are taken from the explicit free sets
-//! ([`keyframes::free_set_keyframes`]): the vertices of the places that work with each grasp,
+//! ([`super::free_places`]): the vertices of the places that work with each grasp,
 //! in a square two reaches across around the object. The pass keeps the number of carries
 //! (two carries become a nudge and one carry); where the detour is this carry's own walk, only
 //! candidates that save half a reach between the two carries are realised to the end.
 use super::Optimizer;
+use super::free_places::{approach, by_pick, carry, square};
 use super::passes::next_carries;
 use super::relocate::{
     MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local, next_bound, walked,
 };
-use super::skeleton::{self, Step};
+use super::skeleton::Step;
 use crate::geometry::Vec2;
-use crate::keyframes::{self, Keyframes, Place};
-use crate::puzzle::GoalRegion;
-use crate::state::State;
+use crate::keyframes::Place;
 use crate::subproblem::PickPlace;
 
 /// Side of the square the nudged place is searched in, in reaches.
 const SQUARE: f64 = 2.0;
-/// Vertices of the places that work with one grasp, at most.
-const PER_GRASP: usize = 8;
-/// Keyframes from the free sets for one carry, at most.
-const MOST_KEYFRAMES: usize = 64;
 /// Merged carries from the free sets that are tried after one nudge, at most (those the
 /// keyframe program finds come first).
 const MERGED_CARRIES: usize = 4;
@@ -67,11 +62,7 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
     }
     let state = opt.best.states[k].clone();
     let side = SQUARE * reach;
-    let around = |z: Vec2| GoalRegion {
-        center: z.into(),
-        size: [side, side],
-        angle: 0.0,
-    };
+    let around = |z: Vec2| square(z, side);
     let skeleton = opt.open_skeleton();
     // The merged carry ends where the next one did, or anywhere near (its place was only a
     // step on the way, and after a nudge the grasp that reaches it may be a thin set too).
@@ -84,7 +75,7 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
     let enough = current - MIN_GAIN * reach;
     // All of them are tried, the nearest picks first: the nudge is there to spare the walk,
     // and which extreme place opens the way is not known before the carries after it plan.
-    let nudges = sorted_keyframes(opt, &state, o, around(state.objects[o]));
+    let nudges = by_pick(opt, &state, o, around(state.objects[o]));
     for group in nudges.chunk_by(|a, b| a.grasp.offset == b.grasp.offset) {
         // The nudge's walk must be direct; it is the same for every place of one grasp.
         let Some(walk) = approach(opt, &state, group[0].pick) else {
@@ -133,7 +124,7 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
             };
             let agent = after.agent;
             let mut found = 0;
-            for e in sorted_keyframes(opt, &after, o, g) {
+            for e in by_pick(opt, &after, o, g) {
                 if found >= MERGED_CARRIES || opt.late() {
                     break;
                 }
@@ -154,62 +145,4 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
         }
     }
     false
-}
-
-/// Keyframes of moving `object` from `state` into `region` from its explicit free sets
-/// ([`keyframes::free_set_keyframes`]), the nearest picks first; those of one grasp stay
-/// together, in the order the free sets give them.
-fn sorted_keyframes(
-    opt: &Optimizer<'_>,
-    state: &State,
-    object: usize,
-    region: GoalRegion,
-) -> Vec<Keyframes> {
-    let world = opt.task.world();
-    let mut found =
-        keyframes::free_set_keyframes(world, state, object, region, PER_GRASP, MOST_KEYFRAMES);
-    let agent = state.agent;
-    found.sort_by(|a, b| {
-        (a.pick - agent)
-            .length()
-            .total_cmp(&(b.pick - agent).length())
-    });
-    found
-}
-
-/// [`skeleton::walk`] with the optimizer's settings.
-fn approach(opt: &mut Optimizer<'_>, state: &State, pick: Vec2) -> Option<Vec<Vec2>> {
-    let cfg = &opt.cfg.sub;
-    skeleton::walk(
-        opt.task,
-        state,
-        pick,
-        cfg,
-        &opt.stop,
-        &mut opt.rng,
-        &mut opt.stats,
-    )
-}
-
-/// The carry of keyframes `f` from `state` after the walk `approach` to its pick
-/// ([`skeleton::carry_after`]).
-fn carry(
-    opt: &mut Optimizer<'_>,
-    state: &State,
-    f: &Keyframes,
-    approach: &[Vec2],
-) -> Option<(PickPlace, State)> {
-    let (cfg, walk) = (&opt.cfg.sub, approach.to_vec());
-    let (stop, rng, stats) = (&opt.stop, &mut opt.rng, &mut opt.stats);
-    skeleton::carry_after(
-        opt.task,
-        state,
-        f.grasp,
-        f.object_at,
-        walk,
-        cfg,
-        stop,
-        rng,
-        stats,
-    )
 }

@@ -102,76 +102,6 @@ pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
     accepted
 }
 
-/// Places tried in the middle of a run of carries that is to become two: where the object passes
-/// on the run's later carries (their corners and quarter points), at most this many.
-const SPLIT_PLACES: usize = 12;
-
-/// Turns three consecutive carries of one object into two: the first carry, with its grasp,
-/// takes the object to a place it passes on the other two, and one carry (any grasp) takes it
-/// from there to where the third ended (for the goal object's last carry, anywhere in the goal
-/// region).
-pub(super) fn split(opt: &mut Optimizer<'_>) -> usize {
-    let mut accepted = 0;
-    let mut i = 0;
-    while i + 2 < opt.best.steps.len() && !opt.late() {
-        let o = opt.best.steps[i].grasp.object;
-        let same = (i + 1..=i + 2).all(|k| opt.best.steps[k].grasp.object == o);
-        if same && split_run(opt, i, i + 2) {
-            accepted += 1;
-            continue;
-        }
-        i += 1;
-    }
-    accepted
-}
-
-/// [`split`] for the run of carries `i..=last`; whether a split was taken.
-fn split_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
-    let o = opt.best.steps[i].grasp.object;
-    let mut places: Vec<Vec2> = Vec::new();
-    for s in &opt.best.steps[i + 1..=last] {
-        for w in s.carry.windows(2) {
-            for t in [0.0, 0.25, 0.5, 0.75] {
-                places.push(w[0] + (w[1] - w[0]) * t + s.grasp.offset);
-            }
-        }
-    }
-    if places.len() > SPLIT_PLACES {
-        let n = places.len();
-        places = (0..SPLIT_PLACES)
-            .map(|k| places[k * n / SPLIT_PLACES])
-            .collect();
-    }
-    let skeleton = opt.best.skeleton();
-    let end = if last + 1 == skeleton.len() && o == opt.task.goal_object() {
-        Place::InRegion(*opt.task.goal())
-    } else {
-        skeleton[last].place
-    };
-    for z in places {
-        if opt.late() {
-            return false;
-        }
-        let mut steps = vec![
-            Step {
-                object: o,
-                place: Place::At(z),
-                grasp: skeleton[i].grasp,
-            },
-            Step {
-                object: o,
-                place: end,
-                grasp: None,
-            },
-        ];
-        steps.extend_from_slice(&skeleton[last + 1..]);
-        if opt.try_after(i, &steps) {
-            return true;
-        }
-    }
-    false
-}
-
 /// The keyframe program's feasible keyframes for moving `object` from `state` to `place`, from
 /// [`super::OptimizeConfig::regrasp_attempts`] initialisations (counted in the stats).
 fn keyframes_for(
@@ -398,7 +328,7 @@ pub(super) fn shortest_carries(
 
 /// Sides, in reaches, of the square around its place where the carry after a changed one may
 /// end instead, when it has no carry to the place itself (see [`next_carries`]).
-const NEXT_SQUARE: f64 = 2.0;
+pub(super) const NEXT_SQUARE: f64 = 2.0;
 
 /// Carries for skeleton step `next` from `state` (see [`shortest_carries`]); when there are
 /// none to its place and the place is a point, carries to anywhere in the square of
