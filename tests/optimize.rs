@@ -178,6 +178,27 @@ fn a_chain_of_regrasps_round_a_corner_is_split_through_extreme_places() {
 }
 
 #[test]
+fn a_chain_of_regrasps_is_merged_into_one_carry_that_ends_near_where_it_did() {
+    // The benchmark's Maze: the box is pulled round the corner into the goal room in steps of
+    // a few centimetres. At this seed the settled plan has 6 pick-places, and no single carry
+    // takes the box from the start of one of its runs to the run's exact end; one carry to a
+    // place close by does, and the rest of the plan is realised from there.
+    let Some(p) = common::benchmark("puzzles/p3-maze.g") else {
+        return;
+    };
+    let (without, with) = off_and_on(&p, 8310351480239716222, |c, merge_near| OptimizeConfig {
+        merge_near,
+        ..c
+    });
+    assert!(
+        with.optimized.carries < without.optimized.carries,
+        "merged near: {:?}, without: {:?}",
+        with.optimized,
+        without.optimized
+    );
+}
+
+#[test]
 fn a_carry_there_and_back_is_removed() {
     // The cube carried away and back to where it was, then to the goal: the first two carries
     // change nothing, and the optimizer keeps one carry.
@@ -274,6 +295,20 @@ fn needed_regrasps_stay() {
         let (raw, o) = solve_and_optimize(&p, seed);
         assert_no_worse(&p, &raw, &o);
         assert!(o.optimized.carries >= 3, "{o:?}");
+    }
+}
+
+#[test]
+fn three_rows_of_plugged_gaps_take_their_minimum_of_four_pick_places() {
+    // Each box plugs its gap exactly and must move; the cube must move to the goal: 4 at
+    // least, and 4 suffice. Straight and turned by 25 degrees with sharp-cornered walls.
+    for name in ["three-rows-open", "three-rows-open-25"] {
+        let p = load(name);
+        for seed in [1, 2] {
+            let (raw, o) = solve_and_optimize(&p, seed);
+            assert_no_worse(&p, &raw, &o);
+            assert_eq!(o.optimized.carries, 4, "{name} at seed {seed}: {o:?}");
+        }
     }
 }
 

@@ -11,7 +11,8 @@
 //!    the later carries are re-planned from the configuration without it, each with its grasp
 //!    where that still works and with any grasp to the same place otherwise;
 //! 2. **merge** a run of consecutive carries of one object into one carry, longest run first
-//!    (a chain of regrasps becomes as few as plan), or a carry with a later carry of the same
+//!    (a chain of regrasps becomes as few as plan; a run that sets an object aside may end
+//!    anywhere near where it did), or a carry with a later carry of the same
 //!    object (the first carry takes the object where the later one put it, or the carries
 //!    between come first and the later one takes the object from where it stood); and **split**
 //!    three consecutive carries of one object into two: the first takes the object to a place
@@ -79,6 +80,9 @@ pub struct OptimizeConfig {
     pub nudge: bool,
     /// Whether settled plans get the split through extreme places ([`split`]).
     pub split_free: bool,
+    /// Whether settled plans get runs of the goal object's carries merged into one carry that
+    /// ends near where they did (the merge pass's `merge_near`).
+    pub merge_near: bool,
 }
 
 impl OptimizeConfig {
@@ -95,6 +99,7 @@ impl OptimizeConfig {
             relocate: true,
             nudge: true,
             split_free: true,
+            merge_near: true,
         }
     }
 }
@@ -335,12 +340,18 @@ pub fn optimize_until(
             0
         };
         accepted[2] += nudged;
-        // Then runs of regrasps through the extreme places of their free sets, which likewise
-        // take the plan's course away from what the passes above would still find.
+        // Then runs of regrasps through the extreme places of their free sets, or merged into
+        // one carry that ends near where they did, which likewise take the plan's course away
+        // from what the passes above would still find.
         let split = if cfg.split_free && nudged == 0 && more && !opt.late() {
             split::split_by_free_places(&mut opt)
         } else {
             0
+        };
+        let split = if cfg.merge_near && split == 0 && nudged == 0 && more && !opt.late() {
+            passes::merge_near(&mut opt)
+        } else {
+            split
         };
         accepted[1] += split;
         if nudged + split == 0 || opt.late() {

@@ -2,6 +2,7 @@
 //! [`crate::optimize`]); each returns how many changes it made.
 
 use super::Optimizer;
+use super::free_places::square;
 use super::skeleton::{Realised, Step, with_grasp};
 use crate::geometry::{Mover, Vec2};
 use crate::keyframes::{self, Place};
@@ -63,6 +64,16 @@ pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
             let mut places = vec![skeleton[j].place];
             if j + 1 == skeleton.len() && o == opt.task.goal_object() {
                 places.push(Place::InRegion(*opt.task.goal()));
+            } else if let Place::At(z) = skeleton[j].place
+                && j <= last
+                && o != opt.task.goal_object()
+            {
+                // A run that only sets an obstacle aside may end anywhere near where it did:
+                // the exact place may take a grasp no single carry from the start reaches.
+                // (The goal object's runs get this once the plan has settled: see
+                // [`merge_near`].)
+                let side = NEXT_SQUARE * opt.task.world().reach(o);
+                places.push(Place::InRegion(square(z, side)));
             }
             for place in places {
                 if opt.late() {
@@ -95,6 +106,56 @@ pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
                         break 'runs;
                     }
                 }
+            }
+        }
+        i += 1;
+    }
+    accepted
+}
+
+/// Salt of the fingerprints [`merge_near`] records, apart from the other passes'.
+const NEAR_SALT: u64 = 0x6e65_6172_2100;
+
+/// For a settled plan: merges a run of consecutive carries of the goal object, before its last
+/// carry, into one carry that ends anywhere in the square of [`NEXT_SQUARE`] reaches around
+/// where the run ended, the longest run first; how many merges were taken. A chain of regrasps
+/// round a corner often has no single carry to its exact end and one close by. While the other
+/// passes still run this would set the plan on a course they cannot leave (O-Room's cube is
+/// then walked round the ring), so it waits for them to settle. A run tried without success is
+/// skipped while it is unchanged.
+pub(super) fn merge_near(opt: &mut Optimizer<'_>) -> usize {
+    let goal = opt.task.goal_object();
+    let mut accepted = 0;
+    let mut i = 0;
+    while i < opt.best.steps.len() && !opt.late() {
+        let n = opt.best.steps.len();
+        let mut last = i;
+        while last + 1 < n && opt.best.steps[last + 1].grasp.object == goal {
+            last += 1;
+        }
+        if opt.best.steps[i].grasp.object != goal {
+            i += 1;
+            continue;
+        }
+        for j in (i + 1..=last.min(n.saturating_sub(2))).rev() {
+            let skeleton = opt.best.skeleton();
+            let Place::At(z) = skeleton[j].place else {
+                continue;
+            };
+            let key = super::relocate::fingerprint(&opt.best.states[i..=j + 1]) ^ NEAR_SALT;
+            if !opt.relocate_tried.insert(key) || opt.late() {
+                continue;
+            }
+            let side = NEXT_SQUARE * opt.task.world().reach(goal);
+            let mut steps = vec![Step {
+                object: goal,
+                place: Place::InRegion(square(z, side)),
+                grasp: skeleton[i].grasp,
+            }];
+            steps.extend_from_slice(&skeleton[j + 1..]);
+            if opt.try_after(i, &steps) {
+                accepted += 1;
+                break;
             }
         }
         i += 1;
@@ -348,12 +409,7 @@ pub(super) fn next_carries(
         return found;
     }
     let side = NEXT_SQUARE * opt.task.world().reach(next.object);
-    let square = crate::puzzle::GoalRegion {
-        center: z.into(),
-        size: [side, side],
-        angle: 0.0,
-    };
-    shortest_carries(opt, state, next.object, Place::InRegion(square))
+    shortest_carries(opt, state, next.object, Place::InRegion(square(z, side)))
 }
 
 /// Carry `k` of the best plan replaced by `first` (a carry and the configuration it ends in),

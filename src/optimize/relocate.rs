@@ -10,6 +10,7 @@
 //! reach (its bounding radius plus the agent's), with any grasp.
 
 use super::Optimizer;
+use super::free_places::square;
 use super::passes::{shortest_carries, try_then};
 use super::skeleton::Realised;
 use crate::geometry::{Vec2, World};
@@ -53,11 +54,7 @@ fn tiles(centers: &[Vec2], reach: f64) -> Vec<GoalRegion> {
             for i in -1..=1 {
                 for j in -1..=1 {
                     let at = c + Vec2::new(i as f64, j as f64) * side;
-                    out.push(GoalRegion {
-                        center: at.into(),
-                        size: [side, side],
-                        angle: 0.0,
-                    });
+                    out.push(square(at, side));
                 }
             }
         }
