@@ -179,9 +179,10 @@ struct Optimizer<'a> {
     stop: Stop,
     candidates: usize,
     stats: SubStats,
-    /// Fingerprints of the carries the relocate pass has tried without success (see
-    /// [`relocate`]): a later round skips them while what they start from is unchanged.
-    relocate_tried: std::collections::HashSet<u64>,
+    /// Fingerprints of the carries and runs the relocate, nudge, split and merge-near passes
+    /// have tried without success (each pass salts its own): a later round skips them while
+    /// what they start from is unchanged.
+    tried: std::collections::HashSet<u64>,
 }
 
 impl Optimizer<'_> {
@@ -310,7 +311,7 @@ pub fn optimize_until(
         stop: stop.clone(),
         candidates: 0,
         stats: SubStats::default(),
-        relocate_tried: Default::default(),
+        tried: Default::default(),
     };
     let mut accepted = [0usize; 4];
     let mut rounds = 0;

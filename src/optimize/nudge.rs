@@ -57,7 +57,7 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
         return false;
     }
     let key = fingerprint(&opt.best.states[k..=k + 2]) ^ SALT;
-    if !opt.relocate_tried.insert(key) {
+    if !opt.tried.insert(key) {
         return false;
     }
     let state = opt.best.states[k].clone();

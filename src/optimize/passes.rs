@@ -143,7 +143,7 @@ pub(super) fn merge_near(opt: &mut Optimizer<'_>) -> usize {
                 continue;
             };
             let key = super::relocate::fingerprint(&opt.best.states[i..=j + 1]) ^ NEAR_SALT;
-            if !opt.relocate_tried.insert(key) || opt.late() {
+            if !opt.tried.insert(key) || opt.late() {
                 continue;
             }
             let side = NEXT_SQUARE * opt.task.world().reach(goal);
@@ -506,7 +506,7 @@ mod tests {
             stop: Stop::never(),
             candidates: 0,
             stats: Default::default(),
-            relocate_tried: Default::default(),
+            tried: Default::default(),
         };
         let cube = task.goal_object();
         // 0.1 m into the south wall: the cube cannot stand there at all.

@@ -138,7 +138,7 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
     // What the candidates depend on: the configurations before, between and after the two
     // carries. A carry tried in an earlier round from the same ones is not tried again.
     let key = fingerprint(&opt.best.states[k..=k + 2]);
-    if !opt.relocate_tried.insert(key) {
+    if !opt.tried.insert(key) {
         return false;
     }
     let state = opt.best.states[k].clone();

@@ -131,7 +131,7 @@ fn free_places_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
         Place::Anywhere(_) => return false,
     };
     let key = fingerprint(&opt.best.states[i..=last + 1]) ^ SALT;
-    if !opt.relocate_tried.insert(key) {
+    if !opt.tried.insert(key) {
         return false;
     }
     let o = skeleton[i].object;
