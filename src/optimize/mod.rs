@@ -36,8 +36,9 @@
 //! whose walk is a detour and whose object the next carry moves again becomes a small move to
 //! an extreme place near the object, from a grasp reached directly, and one carry for the two
 //! ([`nudge`]); after a nudge is taken the passes run again (at most twice as many rounds in
-//! all); where no nudge is taken, the split pass through extreme places ([`split`]) in the same
-//! way. The fourth pass runs once, in plan order. Paths are planned by the same motion planner
+//! all); where no nudge is taken, likewise the split through extreme places ([`split`]), and
+//! where that takes nothing either, the goal object's runs merged into one carry that ends near
+//! where they did. The fourth pass runs once, in plan order. Paths are planned by the same motion planner
 //! as the search's
 //! ([`crate::motion`]). One seeded RNG drives the keyframe program: the same plan and seed give
 //! the same result. The result is never worse than the input: pick-places never increase, and
@@ -349,13 +350,13 @@ pub fn optimize_until(
         } else {
             0
         };
-        let split = if cfg.merge_near && split == 0 && nudged == 0 && more && !opt.late() {
+        let near = if cfg.merge_near && nudged + split == 0 && more && !opt.late() {
             passes::merge_near(&mut opt)
         } else {
-            split
+            0
         };
-        accepted[1] += split;
-        if nudged + split == 0 || opt.late() {
+        accepted[1] += split + near;
+        if nudged + split + near == 0 || opt.late() {
             break;
         }
     }
