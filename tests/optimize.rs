@@ -160,9 +160,9 @@ fn a_cube_tucked_across_a_ring_corridor_is_nudged_so_the_agent_steps_past_it() {
 #[test]
 fn a_chain_of_regrasps_round_a_corner_is_split_through_extreme_places() {
     // maze-hard: the box is pulled round the corner into the goal room in steps of a few
-    // centimetres, one regrasp each. At this seed the other passes settle at 9 pick-places;
+    // centimetres, one regrasp each. At this seed the other passes settle at 8 pick-places;
     // the split through the extreme places of the box's free sets (the box against one wall,
-    // the agent against another) takes a step or more out of the chain each time.
+    // the agent against another) takes a step out of the chain each time, down to 6.
     let p = load("maze-hard");
     let (without, with) = off_and_on(&p, 1547770354032021641, |c, split_free| OptimizeConfig {
         split_free,
@@ -182,7 +182,7 @@ fn a_chain_of_regrasps_is_merged_into_one_carry_that_ends_near_where_it_did() {
     // The benchmark's Maze: the box is pulled round the corner into the goal room in steps of
     // a few centimetres. At this seed the settled plan has 6 pick-places, and no single carry
     // takes the box from the start of one of its runs to the run's exact end; one carry to a
-    // place close by does, and the rest of the plan is realised from there.
+    // place close by does, and the rest of the plan is realised from there: 5.
     let Some(p) = common::benchmark("puzzles/p3-maze.g") else {
         return;
     };

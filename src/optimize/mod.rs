@@ -38,11 +38,10 @@
 //! ([`nudge`]); after a nudge is taken the passes run again (at most twice as many rounds in
 //! all); where no nudge is taken, likewise the split through extreme places ([`split`]), and
 //! where that takes nothing either, the goal object's runs merged into one carry that ends near
-//! where they did. The fourth pass runs once, in plan order. Paths are planned by the same motion planner
-//! as the search's
-//! ([`crate::motion`]). One seeded RNG drives the keyframe program: the same plan and seed give
-//! the same result. The result is never worse than the input: pick-places never increase, and
-//! the length never exceeds the input's.
+//! where they did. The fourth pass runs once, in plan order. Paths are planned by the same
+//! motion planner as the search's ([`crate::motion`]). One seeded RNG drives the keyframe
+//! program: the same plan and seed give the same result. The result is never worse than the
+//! input: pick-places never increase, and the length never exceeds the input's.
 
 mod free_places;
 pub mod nudge;

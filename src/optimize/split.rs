@@ -54,18 +54,6 @@ fn each_run(
     accepted
 }
 
-/// Where the run `i..=last` is to end: the place of its last carry, or for the goal object's
-/// last carry, anywhere in the goal region.
-fn run_end(opt: &Optimizer<'_>, i: usize, last: usize) -> Place {
-    let o = opt.best.steps[i].grasp.object;
-    let skeleton = opt.best.skeleton();
-    if last + 1 == skeleton.len() && o == opt.task.goal_object() {
-        Place::InRegion(*opt.task.goal())
-    } else {
-        skeleton[last].place
-    }
-}
-
 /// [`split`] for the run of carries `i..=last`; whether a split was taken.
 fn split_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
     let o = opt.best.steps[i].grasp.object;
@@ -84,7 +72,7 @@ fn split_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
             .collect();
     }
     let skeleton = opt.best.skeleton();
-    let end = run_end(opt, i, last);
+    let end = opt.open_skeleton()[last].place;
     for z in places {
         if opt.late() {
             return false;
@@ -120,7 +108,7 @@ const SALT: u64 = 0x7370_6c69_7421;
 /// on); whether a split was taken. A run tried without success is skipped while it is
 /// unchanged.
 fn free_places_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
-    let end = run_end(opt, i, last);
+    let end = opt.open_skeleton()[last].place;
     let skeleton = opt.best.skeleton();
     let Place::At(mid) = skeleton[i + 1].place else {
         return false;
