@@ -299,6 +299,33 @@ fn needed_regrasps_stay() {
 }
 
 #[test]
+fn a_carry_that_stops_short_of_a_corner_is_split_at_its_edge() {
+    // At this seed the Z corridor's plan settles with the cube left in the mouth of the last
+    // corridor, where no grasp carries it into the goal room: 4 pick-places. The split through
+    // extreme places near where that carry ended puts the cube at the corner's edge instead,
+    // and one carry takes it on: the minimum of 3.
+    let p = load("z-corridor");
+    let (without, with) = off_and_on(&p, 10837669080370642284, |c, split_free| OptimizeConfig {
+        split_free,
+        ..c
+    });
+    assert_eq!(without.optimized.carries, 4, "{:?}", without.optimized);
+    assert_eq!(with.optimized.carries, 3, "{:?}", with.optimized);
+}
+
+#[test]
+fn turned_z_corridors_take_their_minimum_of_three_pick_places() {
+    // The Z corridor turned by 22 and -37 degrees and moved off the origin: one carry per
+    // corridor still suffices, and fewer cannot pass the corridors' corners.
+    for name in ["z-corridor-22", "z-corridor-37"] {
+        let p = load(name);
+        let (raw, o) = solve_and_optimize(&p, 1);
+        assert_no_worse(&p, &raw, &o);
+        assert_eq!(o.optimized.carries, 3, "{name}: {o:?}");
+    }
+}
+
+#[test]
 fn three_rows_of_plugged_gaps_take_their_minimum_of_four_pick_places() {
     // Each box plugs its gap exactly and must move; the cube must move to the goal: 4 at
     // least, and 4 suffice. Straight and turned by 25 degrees with sharp-cornered walls.

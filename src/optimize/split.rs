@@ -4,9 +4,9 @@
 //! and one carry (any grasp) takes it from there to where the third ended (for the goal
 //! object's last carry, anywhere in the goal region). Once the plan has settled, the first
 //! carry may instead take any grasp to an extreme place of the object's free sets near the
-//! middle carry's place ([`super::free_places`]): a chain of regrasps round a corner is often a
-//! chain of such places (the object against one wall, the agent against another), and the
-//! plan's own trails, which keep to the middle of the way, miss them.
+//! middle carry's place, or near its own ([`super::free_places`]): a chain of regrasps round a
+//! corner is often a chain of such places (the object against one wall, the agent against
+//! another), and the plan's own trails, which keep to the middle of the way, miss them.
 use super::Optimizer;
 use super::free_places::{self, square};
 use super::passes::{NEXT_SQUARE, try_then};
@@ -29,7 +29,7 @@ pub(super) fn split(opt: &mut Optimizer<'_>) -> usize {
 
 /// The split through extreme places, for a settled plan (see the module docs): the first
 /// carry, with any grasp, takes the object to an extreme place of its free sets near the middle
-/// carry's place, and one carry takes it on from there.
+/// carry's place or its own, and one carry takes it on from there.
 pub(super) fn split_by_free_places(opt: &mut Optimizer<'_>) -> usize {
     each_run(opt, free_places_run)
 }
@@ -103,14 +103,16 @@ const FREE_PLACES: usize = 16;
 const SALT: u64 = 0x7370_6c69_7421;
 
 /// [`split_by_free_places`] for the run `i..=last`: the extreme places of the object's free
-/// sets in a square of [`NEXT_SQUARE`] reaches around the middle carry's place, those nearest
-/// the run's end first (the further the first carry takes the object, the more grasps take it
+/// sets in a square of [`NEXT_SQUARE`] reaches around the middle carry's place, then in one
+/// around the first carry's own place (a first carry that stopped short of a corner may need
+/// only to end at its edge for one carry to take the object round), those nearest the run's
+/// end first in each (the further the first carry takes the object, the more grasps take it
 /// on); whether a split was taken. A run tried without success is skipped while it is
 /// unchanged.
 fn free_places_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
     let end = opt.open_skeleton()[last].place;
     let skeleton = opt.best.skeleton();
-    let Place::At(mid) = skeleton[i + 1].place else {
+    let (Place::At(first), Place::At(mid)) = (skeleton[i].place, skeleton[i + 1].place) else {
         return false;
     };
     let target = match end {
@@ -122,10 +124,31 @@ fn free_places_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
     if !opt.tried.insert(key) {
         return false;
     }
-    let o = skeleton[i].object;
+    let next = Step {
+        object: skeleton[i].object,
+        place: end,
+        grasp: None,
+    };
+    [mid, first]
+        .into_iter()
+        .any(|centre| through_square(opt, i, centre, target, next, &skeleton[last + 1..]))
+}
+
+/// One [`free_places_run`] square: first carries from the best plan's configuration before
+/// carry `i`, with any grasp, to the extreme places in the square around `centre`, those
+/// nearest `target` first, each followed by `next` and `rest`; whether one was taken.
+fn through_square(
+    opt: &mut Optimizer<'_>,
+    i: usize,
+    centre: Vec2,
+    target: Vec2,
+    next: Step,
+    rest: &[Step],
+) -> bool {
+    let o = next.object;
     let state = opt.best.states[i].clone();
     let side = NEXT_SQUARE * opt.task.world().reach(o);
-    let mut found = free_places::by_pick(opt, &state, o, square(mid, side));
+    let mut found = free_places::by_pick(opt, &state, o, square(centre, side));
     found.sort_by(|a, b| {
         (a.object_at - target)
             .length()
@@ -134,11 +157,6 @@ fn free_places_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
     // The walk to a pick is the same for every place of its grasp.
     let mut walks: Vec<(Vec2, Option<Vec<Vec2>>)> = Vec::new();
     let mut realised = 0;
-    let next = Step {
-        object: o,
-        place: end,
-        grasp: None,
-    };
     for f in found {
         if realised >= FREE_PLACES || opt.late() {
             return false;
@@ -158,7 +176,7 @@ fn free_places_run(opt: &mut Optimizer<'_>, i: usize, last: usize) -> bool {
             continue;
         };
         realised += 1;
-        if try_then(opt, i, first, next, &skeleton[last + 1..], |_, _| true) {
+        if try_then(opt, i, first, next, rest, |_, _| true) {
             return true;
         }
     }
