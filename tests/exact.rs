@@ -200,6 +200,33 @@ fn the_path_over_a_box_has_its_analytic_length() {
     );
 }
 
+#[test]
+fn queries_on_one_space_share_its_roadmap_and_answer_as_fresh_ones() {
+    let mut p = arena(vec![wall("box", Vec2::ZERO, [0.6, 0.6], 0.3)]);
+    p.objects[0].shape.center = [1.5, -1.5];
+    let w = World::new(&p);
+    let os = objects(&p);
+    let space = motion::Space::new(CSpace::new(&w, &os, Mover::Free));
+    let first = space.roadmap() as *const motion::Roadmap;
+    let cfg = MotionConfig::default();
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let s = Vec2::new(-1.5, 0.1);
+    for g in [
+        Vec2::new(1.5, 0.0),
+        Vec2::new(0.9, 0.8),
+        Vec2::new(-0.2, -1.2),
+    ] {
+        let shared = motion::plan_in(&space, Mover::Free, s, g, &cfg, &Stop::never(), &mut rng)
+            .expect("a path on the shared space");
+        let ExactOutcome::Found(fresh) = exact(space.cspace(), s, g) else {
+            panic!("no path on a fresh roadmap");
+        };
+        assert_eq!(shared, fresh);
+        validate_path(&p, &shared, None);
+    }
+    assert!(std::ptr::eq(first, space.roadmap()), "built once");
+}
+
 /// The length of the shortest path on a 16-connected grid of `h` meters over the C-space,
 /// every node and edge checked exactly, then shortcut: a valid path, so never shorter than the
 /// true shortest.

@@ -13,6 +13,7 @@ mod polygon;
 mod roadmap;
 mod rrt;
 mod shortcut;
+mod space;
 
 pub use cspace::{CObstacle, CSpace, PLAN_MARGIN};
 pub use exact::{ExactConfig, ExactOutcome, exact_path, exact_path_in};
@@ -22,6 +23,7 @@ pub use polygon::Polygon;
 pub use roadmap::Roadmap;
 pub use rrt::{RrtConfig, rrt_connect};
 pub use shortcut::{length, shortcut};
+pub use space::Space;
 
 use rand::Rng;
 
@@ -107,13 +109,14 @@ pub fn plan(
     stop: &Stop,
     rng: &mut impl Rng,
 ) -> Result<Vec<Vec2>, MotionFailure> {
-    let cs = CSpace::new(world, objects, mover);
-    plan_in(&cs, mover, start, goal, cfg, stop, rng)
+    let space = Space::new(CSpace::new(world, objects, mover));
+    plan_in(&space, mover, start, goal, cfg, stop, rng)
 }
 
-/// [`plan`] on a C-space built beforehand (reuse it for several queries of one mover).
+/// [`plan`] on a space built beforehand: several queries of one mover share its C-space and
+/// its roadmap.
 pub fn plan_in(
-    cs: &CSpace,
+    cs: &Space,
     mover: Mover,
     start: Vec2,
     goal: Vec2,
@@ -149,7 +152,7 @@ fn found(path: Option<Vec<Vec2>>, stop: &Stop) -> Result<Vec<Vec2>, MotionFailur
 /// lattice where it cannot answer), or the lattice for any other choice. `start` and `goal`
 /// must be free.
 pub fn deterministic_path(
-    cs: &CSpace,
+    cs: &Space,
     mover: Mover,
     start: Vec2,
     goal: Vec2,
@@ -157,7 +160,7 @@ pub fn deterministic_path(
     stop: &Stop,
 ) -> Result<Vec<Vec2>, MotionFailure> {
     if cfg.planner == Planner::Exact {
-        match exact_path(cs, start, goal, &cfg.exact, stop) {
+        match exact_path_in(cs.roadmap(), cs, start, goal, &cfg.exact, stop) {
             ExactOutcome::Found(p) => return Ok(p),
             ExactOutcome::NoPath | ExactOutcome::Budget => return Err(MotionFailure::NoPath),
             ExactOutcome::Stopped => return Err(MotionFailure::Stopped),

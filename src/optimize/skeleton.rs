@@ -257,7 +257,7 @@ pub fn carry_after(
     let at = place - offset;
     stats.motion_queries += 1;
     let mover = Mover::Carry(grasp);
-    let cs = CSpace::new(task.world(), &state.objects, mover);
+    let cs = motion::Space::new(CSpace::new(task.world(), &state.objects, mover));
     let carry = motion::plan_in(&cs, mover, pick, at, &cfg.motion, stop, rng).ok()?;
     let next = state.with_moved(object, place, at);
     Some((

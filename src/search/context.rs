@@ -13,7 +13,7 @@ use super::events::Proposal;
 use super::{Counts, NUDGE_STEPS, OBSTACLE_NUDGE_STEPS};
 use crate::geometry::{Mover, Vec2};
 use crate::lgp::Solver;
-use crate::motion::{CSpace, deterministic_path};
+use crate::motion::{CSpace, Space, deterministic_path};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::subgoals;
@@ -39,7 +39,7 @@ impl Context {
     /// else the lattice; `false` also when `stop` fires.
     pub fn reachable(&self, x: &State, o: usize, stop: &Stop) -> bool {
         let world = self.task.world();
-        let cs = CSpace::ignoring(world, &x.objects, Mover::Free, Some(o));
+        let cs = Space::new(CSpace::ignoring(world, &x.objects, Mover::Free, Some(o)));
         let c = x.objects[o];
         // The object's center, or the nearest free point around it when the agent does not fit
         // there (an object in a tight corner).
