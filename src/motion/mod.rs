@@ -116,7 +116,7 @@ pub fn plan(
 /// [`plan`] on a space built beforehand: several queries of one mover share its C-space and
 /// its roadmap.
 pub fn plan_in(
-    cs: &Space,
+    space: &Space,
     mover: Mover,
     start: Vec2,
     goal: Vec2,
@@ -124,16 +124,26 @@ pub fn plan_in(
     stop: &Stop,
     rng: &mut impl Rng,
 ) -> Result<Vec<Vec2>, MotionFailure> {
-    if !cs.is_free(start) {
+    if !space.is_free(start) {
         return Err(MotionFailure::StartInCollision);
     }
-    if !cs.is_free(goal) {
+    if !space.is_free(goal) {
         return Err(MotionFailure::GoalInCollision);
     }
     match cfg.planner {
-        Planner::Exact | Planner::Lattice => deterministic_path(cs, mover, start, goal, cfg, stop),
+        Planner::Exact | Planner::Lattice => {
+            deterministic_path(space, mover, start, goal, cfg, stop)
+        }
         Planner::RrtConnect => found(
-            rrt_connect(cs, start, goal, sample_bounds(cs), &cfg.rrt, stop, rng),
+            rrt_connect(
+                space,
+                start,
+                goal,
+                sample_bounds(space),
+                &cfg.rrt,
+                stop,
+                rng,
+            ),
             stop,
         ),
     }
@@ -152,7 +162,7 @@ fn found(path: Option<Vec<Vec2>>, stop: &Stop) -> Result<Vec<Vec2>, MotionFailur
 /// lattice where it cannot answer), or the lattice for any other choice. `start` and `goal`
 /// must be free.
 pub fn deterministic_path(
-    cs: &Space,
+    space: &Space,
     mover: Mover,
     start: Vec2,
     goal: Vec2,
@@ -160,7 +170,7 @@ pub fn deterministic_path(
     stop: &Stop,
 ) -> Result<Vec<Vec2>, MotionFailure> {
     if cfg.planner == Planner::Exact {
-        match exact_path_in(cs.roadmap(), cs, start, goal, &cfg.exact, stop) {
+        match exact_path_in(space.roadmap(), space, start, goal, &cfg.exact, stop) {
             ExactOutcome::Found(p) => return Ok(p),
             ExactOutcome::NoPath | ExactOutcome::Budget => return Err(MotionFailure::NoPath),
             ExactOutcome::Stopped => return Err(MotionFailure::Stopped),
@@ -175,7 +185,7 @@ pub fn deterministic_path(
         origins.push(-g.offset);
     }
     found(
-        lattice_path(cs, start, goal, &origins, &cfg.lattice, stop),
+        lattice_path(space, start, goal, &origins, &cfg.lattice, stop),
         stop,
     )
 }
