@@ -5,7 +5,7 @@ use rand::Rng;
 
 use crate::geometry::{Grasp, Mover, Vec2};
 use crate::keyframes::{self, KeyframeStats, Place};
-use crate::motion::{self, CSpace, MotionConfig, MotionFailure, Space};
+use crate::motion::{self, MotionConfig, MotionFailure, Space};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::task::Task;
@@ -97,7 +97,7 @@ pub fn sub_solve(
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
-    let free = Space::new(CSpace::new(task.world(), &state.objects, Mover::Free));
+    let free = Space::of(task.world(), &state.objects, Mover::Free);
     sub_solve_in(task, &free, state, g, cfg, stop, rng, stats)
 }
 
@@ -176,7 +176,7 @@ pub fn sub_solve_in(
         };
         stats.motion_queries += 1;
         let mover = Mover::Carry(k.grasp);
-        let carry_cs = Space::new(CSpace::new(world, &state.objects, mover));
+        let carry_cs = Space::of(world, &state.objects, mover);
         match motion::plan_in(&carry_cs, mover, k.pick, k.place, &cfg.motion, stop, rng) {
             Ok(carry) => {
                 let next = state.with_moved(object, k.object_at, k.place);

@@ -206,7 +206,7 @@ fn queries_on_one_space_share_its_roadmap_and_answer_as_fresh_ones() {
     p.objects[0].shape.center = [1.5, -1.5];
     let w = World::new(&p);
     let os = objects(&p);
-    let space = motion::Space::new(CSpace::new(&w, &os, Mover::Free));
+    let space = motion::Space::of(&w, &os, Mover::Free);
     let first = space.roadmap() as *const motion::Roadmap;
     let cfg = MotionConfig::default();
     let mut rng = ChaCha8Rng::seed_from_u64(0);
@@ -218,7 +218,7 @@ fn queries_on_one_space_share_its_roadmap_and_answer_as_fresh_ones() {
     ] {
         let shared = motion::plan_in(&space, Mover::Free, s, g, &cfg, &Stop::never(), &mut rng)
             .expect("a path on the shared space");
-        let ExactOutcome::Found(fresh) = exact(space.cspace(), s, g) else {
+        let ExactOutcome::Found(fresh) = exact(&space, s, g) else {
             panic!("no path on a fresh roadmap");
         };
         assert_eq!(shared, fresh);

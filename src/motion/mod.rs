@@ -109,7 +109,7 @@ pub fn plan(
     stop: &Stop,
     rng: &mut impl Rng,
 ) -> Result<Vec<Vec2>, MotionFailure> {
-    let space = Space::new(CSpace::new(world, objects, mover));
+    let space = Space::of(world, objects, mover);
     plan_in(&space, mover, start, goal, cfg, stop, rng)
 }
 

@@ -11,6 +11,7 @@ use std::ops::Deref;
 
 use super::cspace::CSpace;
 use super::roadmap::Roadmap;
+use crate::geometry::{Mover, Vec2, World};
 
 /// A [`CSpace`] and its [`Roadmap`], built once on first use. Dereferences to the C-space.
 #[derive(Debug)]
@@ -28,20 +29,14 @@ impl Space {
         }
     }
 
-    /// The C-space.
-    pub fn cspace(&self) -> &CSpace {
-        &self.cs
+    /// The space of `mover` with the objects at `objects` ([`CSpace::new`]).
+    pub fn of(world: &World, objects: &[Vec2], mover: Mover) -> Self {
+        Self::new(CSpace::new(world, objects, mover))
     }
 
     /// The roadmap of the C-space, built on the first call.
     pub fn roadmap(&self) -> &Roadmap {
         self.map.get_or_init(|| Roadmap::new(&self.cs))
-    }
-}
-
-impl From<CSpace> for Space {
-    fn from(cs: CSpace) -> Self {
-        Self::new(cs)
     }
 }
 

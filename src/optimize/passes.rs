@@ -128,14 +128,14 @@ pub(super) fn merge_near(opt: &mut Optimizer<'_>) -> usize {
     let mut accepted = 0;
     let mut i = 0;
     while i < opt.best.steps.len() && !opt.late() {
+        if opt.best.steps[i].grasp.object != goal {
+            i += 1;
+            continue;
+        }
         let n = opt.best.steps.len();
         let mut last = i;
         while last + 1 < n && opt.best.steps[last + 1].grasp.object == goal {
             last += 1;
-        }
-        if opt.best.steps[i].grasp.object != goal {
-            i += 1;
-            continue;
         }
         for j in (i + 1..=last.min(n.saturating_sub(2))).rev() {
             let skeleton = opt.best.skeleton();

@@ -10,7 +10,7 @@ use rand::Rng;
 
 use crate::geometry::{Grasp, Mover, Vec2};
 use crate::keyframes::{self, Place};
-use crate::motion::{self, CSpace};
+use crate::motion;
 use crate::plan::{Plan, Segment};
 use crate::state::State;
 use crate::stop::Stop;
@@ -257,7 +257,7 @@ pub fn carry_after(
     let at = place - offset;
     stats.motion_queries += 1;
     let mover = Mover::Carry(grasp);
-    let cs = motion::Space::new(CSpace::new(task.world(), &state.objects, mover));
+    let cs = motion::Space::of(task.world(), &state.objects, mover);
     let carry = motion::plan_in(&cs, mover, pick, at, &cfg.motion, stop, rng).ok()?;
     let next = state.with_moved(object, place, at);
     Some((

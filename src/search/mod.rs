@@ -31,7 +31,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::geometry::{Mover, Vec2};
 use crate::keyframes::Place;
 use crate::lgp::SolveFailure;
-use crate::motion::{CSpace, Space};
+use crate::motion::Space;
 use crate::plan::{Plan, validate};
 use crate::proof::{Unsolvable, prove_unsolvable};
 use crate::puzzle::Puzzle;
@@ -316,7 +316,7 @@ impl ForwardSearch {
         }
 
         // One free-agent C-space of x serves every subproblem from it.
-        let free = Space::new(CSpace::new(self.ctx.task.world(), &x.objects, Mover::Free));
+        let free = Space::of(self.ctx.task.world(), &x.objects, Mover::Free);
         // `reachable(x, o)` per object, asked at most once per step: by the object's own
         // expansion and by the make-way test of the other objects' nudges.
         let mut reach = vec![None; x.objects.len()];
