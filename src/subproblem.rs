@@ -5,7 +5,7 @@ use rand::Rng;
 
 use crate::geometry::{Grasp, Mover, Vec2};
 use crate::keyframes::{self, KeyframeStats, Place};
-use crate::motion::{self, MotionConfig, MotionFailure, Space};
+use crate::motion::{self, MotionConfig, MotionFailure, Spaces};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::task::Task;
@@ -97,16 +97,15 @@ pub fn sub_solve(
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
-    let free = Space::of(task.world(), &state.objects, Mover::Free);
-    sub_solve_in(task, &free, state, g, cfg, stop, rng, stats)
+    sub_solve_in(task, &Spaces::new(), state, g, cfg, stop, rng, stats)
 }
 
-/// [`sub_solve`] with the free agent's C-space of `state` built beforehand: several subproblems
-/// from one configuration share it.
+/// [`sub_solve`] with the spaces of `task`'s world kept by the caller: several subproblems from
+/// one configuration share the free agent's space, and those of one grasp its carry space.
 #[allow(clippy::too_many_arguments)]
 pub fn sub_solve_in(
     task: &Task,
-    free: &Space,
+    spaces: &Spaces,
     state: &State,
     g: Subgoal,
     cfg: &SubSolveConfig,
@@ -156,10 +155,11 @@ pub fn sub_solve_in(
         return Err(SubFailure::NoFeasibleKeyframe);
     }
     let mut worst = SubFailure::NoFeasibleKeyframe;
+    let free = spaces.of(world, &state.objects, Mover::Free);
     for k in distinct.into_iter().take(cfg.max_grasps) {
         stats.motion_queries += 1;
         let approach = match motion::plan_in(
-            free,
+            &free,
             Mover::Free,
             state.agent,
             k.pick,
@@ -176,7 +176,7 @@ pub fn sub_solve_in(
         };
         stats.motion_queries += 1;
         let mover = Mover::Carry(k.grasp);
-        let carry_cs = Space::of(world, &state.objects, mover);
+        let carry_cs = spaces.of(world, &state.objects, mover);
         match motion::plan_in(&carry_cs, mover, k.pick, k.place, &cfg.motion, stop, rng) {
             Ok(carry) => {
                 let next = state.with_moved(object, k.object_at, k.place);

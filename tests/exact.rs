@@ -227,6 +227,68 @@ fn queries_on_one_space_share_its_roadmap_and_answer_as_fresh_ones() {
     assert!(std::ptr::eq(first, space.roadmap()), "built once");
 }
 
+/// A [`motion::Spaces`] keeps one space per mover and configuration; a query asked again on a
+/// space gets the answer a fresh space gives, with the settings it was asked with; a query the
+/// stop cut short is not kept.
+#[test]
+fn spaces_keep_a_space_per_configuration_and_its_answers_match_fresh_ones() {
+    let mut p = arena(vec![wall("box", Vec2::ZERO, [0.6, 0.6], 0.3)]);
+    p.objects[0].shape.center = [1.5, -1.5];
+    let w = World::new(&p);
+    let os = objects(&p);
+    let spaces = motion::Spaces::new();
+    let free = spaces.of(&w, &os, Mover::Free);
+    assert!(std::rc::Rc::ptr_eq(&free, &spaces.of(&w, &os, Mover::Free)));
+    let mut moved = os.clone();
+    moved[0].x += 0.01;
+    assert!(!std::rc::Rc::ptr_eq(
+        &free,
+        &spaces.of(&w, &moved, Mover::Free)
+    ));
+    let carry = |dx: f64| {
+        Mover::Carry(Grasp {
+            object: 0,
+            offset: Vec2::new(dx, 0.0),
+        })
+    };
+    let c = spaces.of(&w, &os, carry(0.3));
+    assert!(std::rc::Rc::ptr_eq(&c, &spaces.of(&w, &os, carry(0.3))));
+    assert!(!std::rc::Rc::ptr_eq(&c, &spaces.of(&w, &os, carry(0.31))));
+
+    let (s, g) = (Vec2::new(-1.5, 0.1), Vec2::new(1.5, 0.0));
+    let mut rng = ChaCha8Rng::seed_from_u64(0);
+    let never = Stop::never();
+    let exact = MotionConfig::default();
+    let lattice = MotionConfig {
+        planner: Planner::Lattice,
+        ..exact
+    };
+    // Cut short by a stop that has fired: not kept, so the next query plans.
+    let fired = Stop::at(Some(std::time::Instant::now()));
+    let cut = motion::plan_in(&free, Mover::Free, s, g, &exact, &fired, &mut rng);
+    assert_eq!(cut, Err(motion::MotionFailure::Stopped));
+    for cfg in [exact, lattice, exact] {
+        let kept = motion::plan_in(&free, Mover::Free, s, g, &cfg, &never, &mut rng);
+        let again = motion::plan_in(&free, Mover::Free, s, g, &cfg, &never, &mut rng);
+        let fresh = motion::plan_in(
+            &motion::Space::of(&w, &os, Mover::Free),
+            Mover::Free,
+            s,
+            g,
+            &cfg,
+            &never,
+            &mut rng,
+        );
+        let path = kept.clone().expect("a path round the box");
+        assert_eq!(kept, again);
+        assert_eq!(kept, fresh);
+        validate_path(&p, &path, None);
+    }
+    let by_exact = motion::plan_in(&free, Mover::Free, s, g, &exact, &never, &mut rng);
+    let by_lattice = motion::plan_in(&free, Mover::Free, s, g, &lattice, &never, &mut rng);
+    assert_ne!(by_exact, by_lattice, "each setting has its own answer");
+}
+
 /// The length of the shortest path on a 16-connected grid of `h` meters over the C-space,
 /// every node and edge checked exactly, then shortcut: a valid path, so never shorter than the
 /// true shortest.

@@ -11,6 +11,7 @@ use rand_chacha::ChaCha8Rng;
 use subgoal::geometry::Vec2;
 use subgoal::improve::Improver;
 use subgoal::keyframes::Place;
+use subgoal::motion::Spaces;
 use subgoal::optimize::{OptimizeConfig, Optimized, Quality, optimize, optimize_found};
 use subgoal::plan::{Plan, Segment, validate};
 use subgoal::puzzle::Puzzle;
@@ -500,7 +501,16 @@ fn a_carry_cut_short_saves_the_walk_round_the_ring() {
         (Vec2::new(-1.66, 1.6), Vec2::new(0.0, 0.35)),
     ] {
         let (pp, next) = subgoal::optimize::skeleton::with_grasp(
-            &task, &state, cube, place, offset, &cfg, &stop, &mut rng, &mut stats,
+            &task,
+            &Spaces::new(),
+            &state,
+            cube,
+            place,
+            offset,
+            &cfg,
+            &stop,
+            &mut rng,
+            &mut stats,
         )
         .expect("the carry plans");
         steps.push(pp);

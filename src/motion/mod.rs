@@ -14,6 +14,7 @@ mod roadmap;
 mod rrt;
 mod shortcut;
 mod space;
+mod spaces;
 
 pub use cspace::{CObstacle, CSpace, PLAN_MARGIN};
 pub use exact::{ExactConfig, ExactOutcome, exact_path, exact_path_in};
@@ -23,7 +24,8 @@ pub use polygon::Polygon;
 pub use roadmap::Roadmap;
 pub use rrt::{RrtConfig, rrt_connect};
 pub use shortcut::{length, shortcut};
-pub use space::Space;
+pub use space::{Answer, Space};
+pub use spaces::Spaces;
 
 use rand::Rng;
 
@@ -131,9 +133,9 @@ pub fn plan_in(
         return Err(MotionFailure::GoalInCollision);
     }
     match cfg.planner {
-        Planner::Exact | Planner::Lattice => {
+        Planner::Exact | Planner::Lattice => space.answer(start, goal, cfg, || {
             deterministic_path(space, mover, start, goal, cfg, stop)
-        }
+        }),
         Planner::RrtConnect => found(
             rrt_connect(
                 space,

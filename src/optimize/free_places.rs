@@ -52,6 +52,7 @@ pub(super) fn approach(opt: &mut Optimizer<'_>, state: &State, pick: Vec2) -> Op
     let cfg = &opt.cfg.sub;
     skeleton::walk(
         opt.task,
+        &opt.spaces,
         state,
         pick,
         cfg,
@@ -73,6 +74,7 @@ pub(super) fn carry(
     let (stop, rng, stats) = (&opt.stop, &mut opt.rng, &mut opt.stats);
     skeleton::carry_after(
         opt.task,
+        &opt.spaces,
         state,
         f.grasp,
         f.object_at,

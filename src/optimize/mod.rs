@@ -55,6 +55,7 @@ use std::time::{Duration, Instant};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
+use crate::motion::Spaces;
 use crate::plan::{Plan, validate};
 use crate::state::State;
 use crate::stop::Stop;
@@ -183,6 +184,8 @@ struct Optimizer<'a> {
     /// have tried without success (each pass salts its own): a later round skips them while
     /// what they start from is unchanged.
     tried: std::collections::HashSet<u64>,
+    /// The spaces of the configurations the candidates pass through, shared by all of them.
+    spaces: Spaces,
 }
 
 impl Optimizer<'_> {
@@ -201,6 +204,7 @@ impl Optimizer<'_> {
     fn try_after_from(&mut self, prefix: Realised, steps: &[skeleton::Step]) -> bool {
         let candidate = skeleton::realise(
             self.task,
+            &self.spaces,
             prefix,
             steps,
             &self.cfg.sub,
@@ -312,6 +316,7 @@ pub fn optimize_until(
         candidates: 0,
         stats: SubStats::default(),
         tried: Default::default(),
+        spaces: Spaces::new(),
     };
     let mut accepted = [0usize; 4];
     let mut rounds = 0;

@@ -213,9 +213,9 @@ fn next_approach(opt: &mut Optimizer<'_>, k: usize, agent: Vec2) -> Option<Optio
     let pick = next.carry.first().copied()?;
     let objects = &opt.best.states[k + 1].objects;
     opt.stats.motion_queries += 1;
-    motion::plan(
-        opt.task.world(),
-        objects,
+    let space = opt.spaces.of(opt.task.world(), objects, Mover::Free);
+    motion::plan_in(
+        &space,
         Mover::Free,
         agent,
         pick,
@@ -274,6 +274,7 @@ pub(super) fn regrasp(opt: &mut Optimizer<'_>) -> usize {
             let state = opt.best.states[k].clone();
             let Some((pp, after)) = with_grasp(
                 opt.task,
+                &opt.spaces,
                 &state,
                 object,
                 f.object_at,
@@ -372,6 +373,7 @@ pub(super) fn shortest_carries(
         }
         if let Some(done) = with_grasp(
             opt.task,
+            &opt.spaces,
             state,
             object,
             f.object_at,
@@ -507,6 +509,7 @@ mod tests {
             candidates: 0,
             stats: Default::default(),
             tried: Default::default(),
+            spaces: Default::default(),
         };
         let cube = task.goal_object();
         // 0.1 m into the south wall: the cube cannot stand there at all.

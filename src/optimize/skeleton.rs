@@ -10,11 +10,11 @@ use rand::Rng;
 
 use crate::geometry::{Grasp, Mover, Vec2};
 use crate::keyframes::{self, Place};
-use crate::motion;
+use crate::motion::{self, Spaces};
 use crate::plan::{Plan, Segment};
 use crate::state::State;
 use crate::stop::Stop;
-use crate::subproblem::{PickPlace, SubSolveConfig, SubStats, Subgoal, sub_solve};
+use crate::subproblem::{PickPlace, SubSolveConfig, SubStats, Subgoal, sub_solve_in};
 use crate::task::Task;
 
 /// One carry of a skeleton: put object `object` at `place` (a point, meters, or for the goal
@@ -111,8 +111,10 @@ fn join(to: &mut Vec<Vec2>, path: &[[f64; 2]]) {
 
 /// Realises `steps` after `from` (whose last configuration they start from), appending to it;
 /// `None` when some step cannot be realised.
+#[allow(clippy::too_many_arguments)]
 pub fn realise(
     task: &Task,
+    spaces: &Spaces,
     mut from: Realised,
     steps: &[Step],
     cfg: &SubSolveConfig,
@@ -122,7 +124,7 @@ pub fn realise(
 ) -> Option<Realised> {
     for &step in steps {
         let state = from.states.last()?;
-        let (pp, next) = realise_step(task, state, step, cfg, stop, rng, stats)?;
+        let (pp, next) = realise_step(task, spaces, state, step, cfg, stop, rng, stats)?;
         from.steps.push(pp);
         from.states.push(next);
     }
@@ -132,8 +134,10 @@ pub fn realise(
 /// One step from `state`: with its grasp where it has one and that grasp's paths exist, else
 /// with any grasp the keyframe program finds for the same place, else, for a point place, with
 /// a grasp from the explicit free set of its grasps.
+#[allow(clippy::too_many_arguments)]
 pub fn realise_step(
     task: &Task,
+    spaces: &Spaces,
     state: &State,
     step: Step,
     cfg: &SubSolveConfig,
@@ -162,8 +166,18 @@ pub fn realise_step(
             Place::Anywhere(_) => None,
         };
         if let Some(z) = z
-            && let Some(done) =
-                with_grasp(task, state, step.object, z, offset, cfg, stop, rng, stats)
+            && let Some(done) = with_grasp(
+                task,
+                spaces,
+                state,
+                step.object,
+                z,
+                offset,
+                cfg,
+                stop,
+                rng,
+                stats,
+            )
         {
             return Some(done);
         }
@@ -173,7 +187,7 @@ pub fn realise_step(
         place: step.place,
         grasp: None,
     };
-    if let Ok(done) = sub_solve(task, state, g, cfg, stop, rng, stats) {
+    if let Ok(done) = sub_solve_in(task, spaces, state, g, cfg, stop, rng, stats) {
         return Some(done);
     }
     // A point place whose grasps the program missed: they may be a thin set.
@@ -185,7 +199,18 @@ pub fn realise_step(
         .into_iter()
         .find_map(|k| {
             let offset = k.grasp.offset;
-            with_grasp(task, state, step.object, z, offset, cfg, stop, rng, stats)
+            with_grasp(
+                task,
+                spaces,
+                state,
+                step.object,
+                z,
+                offset,
+                cfg,
+                stop,
+                rng,
+                stats,
+            )
         })
 }
 
@@ -199,6 +224,7 @@ const EXACT_GRASPS: usize = 4;
 #[allow(clippy::too_many_arguments)]
 pub fn with_grasp(
     task: &Task,
+    spaces: &Spaces,
     state: &State,
     object: usize,
     place: Vec2,
@@ -209,14 +235,18 @@ pub fn with_grasp(
     stats: &mut SubStats,
 ) -> Option<(PickPlace, State)> {
     let pick = state.objects[object] - offset;
-    let approach = walk(task, state, pick, cfg, stop, rng, stats)?;
+    let approach = walk(task, spaces, state, pick, cfg, stop, rng, stats)?;
     let grasp = Grasp { object, offset };
-    carry_after(task, state, grasp, place, approach, cfg, stop, rng, stats)
+    carry_after(
+        task, spaces, state, grasp, place, approach, cfg, stop, rng, stats,
+    )
 }
 
 /// The agent's walk from where it stands in `state` to `to`, if it has a path.
+#[allow(clippy::too_many_arguments)]
 pub fn walk(
     task: &Task,
+    spaces: &Spaces,
     state: &State,
     to: Vec2,
     cfg: &SubSolveConfig,
@@ -225,17 +255,8 @@ pub fn walk(
     stats: &mut SubStats,
 ) -> Option<Vec<Vec2>> {
     stats.motion_queries += 1;
-    motion::plan(
-        task.world(),
-        &state.objects,
-        Mover::Free,
-        state.agent,
-        to,
-        &cfg.motion,
-        stop,
-        rng,
-    )
-    .ok()
+    let space = spaces.of(task.world(), &state.objects, Mover::Free);
+    motion::plan_in(&space, Mover::Free, state.agent, to, &cfg.motion, stop, rng).ok()
 }
 
 /// The carry with `grasp` from `state` to `place` (the object's center), after the walk
@@ -243,6 +264,7 @@ pub fn walk(
 #[allow(clippy::too_many_arguments)]
 pub fn carry_after(
     task: &Task,
+    spaces: &Spaces,
     state: &State,
     grasp: Grasp,
     place: Vec2,
@@ -257,7 +279,7 @@ pub fn carry_after(
     let at = place - offset;
     stats.motion_queries += 1;
     let mover = Mover::Carry(grasp);
-    let cs = motion::Space::of(task.world(), &state.objects, mover);
+    let cs = spaces.of(task.world(), &state.objects, mover);
     let carry = motion::plan_in(&cs, mover, pick, at, &cfg.motion, stop, rng).ok()?;
     let next = state.with_moved(object, place, at);
     Some((

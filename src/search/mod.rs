@@ -28,10 +28,10 @@ use std::time::Instant;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::geometry::{Mover, Vec2};
+use crate::geometry::Vec2;
 use crate::keyframes::Place;
 use crate::lgp::SolveFailure;
-use crate::motion::Space;
+use crate::motion::Spaces;
 use crate::plan::{Plan, validate};
 use crate::proof::{Unsolvable, prove_unsolvable};
 use crate::puzzle::Puzzle;
@@ -315,8 +315,9 @@ impl ForwardSearch {
             return events;
         }
 
-        // One free-agent C-space of x serves every subproblem from it.
-        let free = Space::of(self.ctx.task.world(), &x.objects, Mover::Free);
+        // The spaces of x serve every subproblem from it: the free agent's one for all, a carry's
+        // for every subproblem with its grasp.
+        let spaces = Spaces::new();
         // `reachable(x, o)` per object, asked at most once per step: by the object's own
         // expansion and by the make-way test of the other objects' nudges.
         let mut reach = vec![None; x.objects.len()];
@@ -324,12 +325,12 @@ impl ForwardSearch {
             if self.late() || self.status != Status::Running {
                 break;
             }
-            self.expand(node, &x, o, &free, &mut reach, &mut events);
+            self.expand(node, &x, o, &spaces, &mut reach, &mut events);
         }
         events
     }
 
-    /// Expands configuration `node` (= `x`, whose free-agent C-space is `free`) for object `o`:
+    /// Expands configuration `node` (= `x`, whose spaces `spaces` keeps) for object `o`:
     /// `reachable`, `propose_subgoals`, then one subproblem per kept subgoal, adding the
     /// configurations that `rej` lets in. `reach` caches `reachable(x, j)` for this step.
     #[allow(clippy::too_many_arguments)]
@@ -338,7 +339,7 @@ impl ForwardSearch {
         node: usize,
         x: &State,
         o: usize,
-        free: &Space,
+        spaces: &Spaces,
         reach: &mut [Option<bool>],
         events: &mut Vec<SearchEvent>,
     ) {
@@ -388,7 +389,7 @@ impl ForwardSearch {
             };
             let solved = sub_solve_in(
                 &ctx.task,
-                free,
+                spaces,
                 x,
                 g,
                 &ctx.cfg.sub,

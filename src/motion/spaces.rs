@@ -1,0 +1,63 @@
+//! The spaces of one world by configuration: each mover among the objects at given positions
+//! gets one [`Space`], built on first use and shared by every later query among the same
+//! obstacles, with its roadmap and its kept answers.
+//!
+//! The optimizer realises many candidate plans that pass through the same configurations
+//! (every candidate after a change re-plans the carries that follow it), and the search plans
+//! every subproblem from one configuration among the same obstacles; both ask a [`Spaces`].
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use rustc_hash::FxHashMap;
+
+use super::space::Space;
+use crate::geometry::{Mover, Vec2, World};
+
+/// Spaces kept at most; when one more is needed, all are dropped first (what they answer does
+/// not depend on them being kept, so this changes no result).
+const MOST_SPACES: usize = 256;
+
+/// The spaces of the movers of one world among objects at given positions (see the module
+/// docs).
+///
+/// Invariant: every call of [`Spaces::of`] on one value passes the same world.
+#[derive(Debug, Default)]
+pub struct Spaces {
+    /// By the bits of the object positions and of the mover (carried object and offset).
+    kept: RefCell<FxHashMap<Vec<u64>, Rc<Space>>>,
+}
+
+impl Spaces {
+    /// No spaces yet.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The space of `mover` in `world` with the objects at `objects` ([`Space::of`]), the one
+    /// kept when it was asked for before.
+    pub fn of(&self, world: &World, objects: &[Vec2], mover: Mover) -> Rc<Space> {
+        let mut key: Vec<u64> = objects
+            .iter()
+            .flat_map(|p| [p.x.to_bits(), p.y.to_bits()])
+            .collect();
+        match mover {
+            Mover::Free => key.push(0),
+            Mover::Carry(g) => key.extend([
+                1 + g.object as u64,
+                g.offset.x.to_bits(),
+                g.offset.y.to_bits(),
+            ]),
+        }
+        if let Some(s) = self.kept.borrow().get(&key) {
+            return Rc::clone(s);
+        }
+        let s = Rc::new(Space::of(world, objects, mover));
+        let mut kept = self.kept.borrow_mut();
+        if kept.len() >= MOST_SPACES {
+            kept.clear();
+        }
+        kept.insert(key, Rc::clone(&s));
+        s
+    }
+}
