@@ -17,6 +17,11 @@ pub struct SubSolveConfig {
     pub keyframe_attempts: usize,
     /// Distinct feasible grasps whose paths are tried.
     pub max_grasps: usize,
+    /// Plan each grasp's carry before the walk to it (else the walk first). The same paths
+    /// either way with a deterministic planner; what differs is the work: the query planned
+    /// second is skipped where the first fails. The search's walks fail more often (objects out
+    /// of reach), the optimizer's carries (steps re-realised from moved configurations).
+    pub carry_first: bool,
     pub motion: MotionConfig,
 }
 
@@ -25,6 +30,7 @@ impl Default for SubSolveConfig {
         Self {
             keyframe_attempts: 8,
             max_grasps: 4,
+            carry_first: false,
             motion: MotionConfig::default(),
         }
     }
@@ -47,9 +53,11 @@ pub enum SubFailure {
     PlaceBlocked,
     /// No grasp and place pair satisfies the mode-switch constraints.
     NoFeasibleKeyframe,
-    /// No feasible grasp can be reached by the agent.
+    /// The agent has no path to a feasible grasp (where the walk is planned first: to any of
+    /// them; else: to any whose carry plans).
     NoPathToGrasp,
-    /// The object can be grasped, but not carried to the place.
+    /// A feasible grasp has no carry path to the place (where the walk is planned first: any
+    /// the agent reaches; else: any of them).
     NoCarryPath,
     /// The stop fired first: not a result about the subproblem, never recorded as one.
     Stopped,
@@ -154,52 +162,60 @@ pub fn sub_solve_in(
     if distinct.is_empty() {
         return Err(SubFailure::NoFeasibleKeyframe);
     }
-    let mut worst = SubFailure::NoFeasibleKeyframe;
-    let free = spaces.of(world, &state.objects, Mover::Free);
+    // The walk to each grasp and its carry, in the configured order; the failure reported is
+    // the furthest stage any grasp reached.
+    let (walk, carry) = (0, 1);
+    let order = if cfg.carry_first {
+        [carry, walk]
+    } else {
+        [walk, carry]
+    };
+    let mut furthest = 0;
     for k in distinct.into_iter().take(cfg.max_grasps) {
-        stats.motion_queries += 1;
-        let approach = match motion::plan_in(
-            &free,
-            Mover::Free,
-            state.agent,
-            k.pick,
-            &cfg.motion,
-            stop,
-            rng,
-        ) {
-            Ok(p) => p,
-            Err(MotionFailure::Stopped) => return Err(SubFailure::Stopped),
-            Err(_) => {
-                worst = worst.max(SubFailure::NoPathToGrasp);
-                continue;
+        let mut paths = [Vec::new(), Vec::new()];
+        let mut planned = 0;
+        for part in order {
+            let (space, mover, from, to) = if part == walk {
+                let free = spaces.of(world, &state.objects, Mover::Free);
+                (free, Mover::Free, state.agent, k.pick)
+            } else {
+                let mover = Mover::Carry(k.grasp);
+                (
+                    spaces.of(world, &state.objects, mover),
+                    mover,
+                    k.pick,
+                    k.place,
+                )
+            };
+            stats.motion_queries += 1;
+            match motion::plan_in(&space, mover, from, to, &cfg.motion, stop, rng) {
+                Ok(p) => paths[part] = p,
+                Err(MotionFailure::Stopped) => return Err(SubFailure::Stopped),
+                Err(_) => break,
             }
-        };
-        stats.motion_queries += 1;
-        let mover = Mover::Carry(k.grasp);
-        let carry_cs = spaces.of(world, &state.objects, mover);
-        match motion::plan_in(&carry_cs, mover, k.pick, k.place, &cfg.motion, stop, rng) {
-            Ok(carry) => {
-                let next = state.with_moved(object, k.object_at, k.place);
-                return Ok((
-                    PickPlace {
-                        grasp: k.grasp,
-                        approach,
-                        carry,
-                    },
-                    next,
-                ));
-            }
-            Err(MotionFailure::Stopped) => return Err(SubFailure::Stopped),
-            Err(
-                MotionFailure::StartInCollision
-                | MotionFailure::GoalInCollision
-                | MotionFailure::NoPath,
-            ) => {
-                worst = worst.max(SubFailure::NoCarryPath);
-            }
+            planned += 1;
+        }
+        furthest = furthest.max(planned);
+        if planned == 2 {
+            let [approach, carry] = paths;
+            let next = state.with_moved(object, k.object_at, k.place);
+            return Ok((
+                PickPlace {
+                    grasp: k.grasp,
+                    approach,
+                    carry,
+                },
+                next,
+            ));
         }
     }
-    Err(worst)
+    // Nothing planned: the first part failed for every grasp; else the second for some.
+    let failed = if furthest == 0 { order[0] } else { order[1] };
+    Err(if failed == walk {
+        SubFailure::NoPathToGrasp
+    } else {
+        SubFailure::NoCarryPath
+    })
 }
 
 /// The plan of a sequence of pick-places (each approach is a move, each carry a carry).

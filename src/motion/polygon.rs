@@ -239,9 +239,19 @@ impl Polygon {
     }
 
     /// Whether the segment `a`-`b` keeps at least `t` meters (`t > 0`) from the polygon, i.e.
-    /// [`Polygon::segment_distance`] `>= t`; decided by the bounding circle where it can, else
-    /// feature by feature on squared distances, stopping at the first one nearer than `t`.
+    /// [`Polygon::segment_distance`] `>= t`; decided by the bounds or the bounding circle where
+    /// they can, else feature by feature on squared distances, stopping at the first one nearer
+    /// than `t`.
     pub fn segment_keeps(&self, a: Vec2, b: Vec2, t: f64) -> bool {
+        // Apart by more than `t` along an axis: apart by more than `t`.
+        let (lo, hi) = self.bounds;
+        if a.x.max(b.x) < lo.x - t
+            || a.y.max(b.y) < lo.y - t
+            || a.x.min(b.x) > hi.x + t
+            || a.y.min(b.y) > hi.y + t
+        {
+            return true;
+        }
         let far = self.reach + t;
         if point_segment_distance_sq(self.center, a, b) >= far * far {
             return true;

@@ -14,7 +14,7 @@
 //! (two carries become a nudge and one carry); where the detour is this carry's own walk, only
 //! candidates that save half a reach between the two carries are realised to the end.
 use super::Optimizer;
-use super::free_places::{approach, by_pick, carry, square};
+use super::free_places::{approach, by_pick, carry, pick_place, square};
 use super::passes::next_carries;
 use super::relocate::{
     MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local, next_bound, walked,
@@ -76,70 +76,68 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
     // All of them are tried, the nearest picks first: the nudge is there to spare the walk,
     // and which extreme place opens the way is not known before the carries after it plan.
     let nudges = by_pick(opt, &state, o, around(state.objects[o]));
-    for group in nudges.chunk_by(|a, b| a.grasp.offset == b.grasp.offset) {
-        // The nudge's walk must be direct; it is the same for every place of one grasp.
-        let Some(walk) = approach(opt, &state, group[0].pick) else {
+    for f in &nudges {
+        if opt.late() {
+            return false;
+        }
+        // The nudge's walk must be direct; it is the same for every place of one grasp (the
+        // space of `state` keeps it).
+        let Some(walk) = approach(opt, &state, f.pick) else {
             continue;
         };
         if is_detour(&walk, reach) {
             continue;
         }
-        for f in group {
+        let Some((pp, after)) = carry(opt, &state, f, &walk) else {
+            continue;
+        };
+        // Where the detour is this carry's walk, the nudge and the merged carry must save
+        // it between them; a later detour is judged on the whole plan, by the offer.
+        let bound = walked(&pp) + next_bound(world, &after, o, merged.place);
+        if here && bound >= enough {
+            continue;
+        }
+        let gains = |second: &PickPlace| !here || walked(&pp) + walked(second) < enough;
+        let mut seconds = next_carries(
+            opt,
+            &after,
+            Step {
+                grasp: None,
+                ..merged
+            },
+        );
+        seconds.retain(|s| gains(&s.0));
+        let first = (pp.clone(), after.clone());
+        let rest = &skeleton[k + 2..];
+        for second in seconds {
             if opt.late() {
                 return false;
             }
-            let Some((pp, after)) = carry(opt, &state, f, &walk) else {
-                continue;
-            };
-            // Where the detour is this carry's walk, the nudge and the merged carry must save
-            // it between them; a later detour is judged on the whole plan, by the offer.
-            let bound = walked(&pp) + next_bound(world, &after, o, merged.place);
-            if here && bound >= enough {
+            if opt.try_pair(k, first.clone(), second, rest) {
+                return true;
+            }
+        }
+        // Then the free sets' grasps (those the program finds may not be the ones the
+        // nudge left reachable), planned only where the straight-line bound gains.
+        let Place::InRegion(g) = near else {
+            continue;
+        };
+        let agent = after.agent;
+        let mut found = 0;
+        for e in by_pick(opt, &after, o, g) {
+            if found >= MERGED_CARRIES || opt.late() {
+                break;
+            }
+            let line = (e.pick - agent).length() + (e.place - e.pick).length();
+            if here && walked(&pp) + line >= enough {
                 continue;
             }
-            let gains = |second: &PickPlace| !here || walked(&pp) + walked(second) < enough;
-            let mut seconds = next_carries(
-                opt,
-                &after,
-                Step {
-                    grasp: None,
-                    ..merged
-                },
-            );
-            seconds.retain(|s| gains(&s.0));
-            let first = (pp.clone(), after.clone());
-            let rest = &skeleton[k + 2..];
-            for second in seconds {
-                if opt.late() {
-                    return false;
-                }
+            if let Some(second) = pick_place(opt, &after, &e)
+                && gains(&second.0)
+            {
+                found += 1;
                 if opt.try_pair(k, first.clone(), second, rest) {
                     return true;
-                }
-            }
-            // Then the free sets' grasps (those the program finds may not be the ones the
-            // nudge left reachable), planned only where the straight-line bound gains.
-            let Place::InRegion(g) = near else {
-                continue;
-            };
-            let agent = after.agent;
-            let mut found = 0;
-            for e in by_pick(opt, &after, o, g) {
-                if found >= MERGED_CARRIES || opt.late() {
-                    break;
-                }
-                let line = (e.pick - agent).length() + (e.place - e.pick).length();
-                if here && walked(&pp) + line >= enough {
-                    continue;
-                }
-                if let Some(a) = approach(opt, &after, e.pick)
-                    && let Some(second) = carry(opt, &after, &e, &a)
-                    && gains(&second.0)
-                {
-                    found += 1;
-                    if opt.try_pair(k, first.clone(), second, rest) {
-                        return true;
-                    }
                 }
             }
         }

@@ -220,7 +220,7 @@ const EXACT_GRASPS: usize = 4;
 
 /// Object `object` carried to `place` with the given grasp offset: the approach to
 /// `object - offset` and the carry to `place - offset`, both planned; `None` if either has no
-/// path.
+/// path. With [`SubSolveConfig::carry_first`] (the optimizer's) the carry is planned first.
 #[allow(clippy::too_many_arguments)]
 pub fn with_grasp(
     task: &Task,
@@ -235,11 +235,19 @@ pub fn with_grasp(
     stats: &mut SubStats,
 ) -> Option<(PickPlace, State)> {
     let pick = state.objects[object] - offset;
-    let approach = walk(task, spaces, state, pick, cfg, stop, rng, stats)?;
     let grasp = Grasp { object, offset };
-    carry_after(
-        task, spaces, state, grasp, place, approach, cfg, stop, rng, stats,
-    )
+    let carry = |approach, rng: &mut _, stats: &mut _| {
+        carry_after(
+            task, spaces, state, grasp, place, approach, cfg, stop, rng, stats,
+        )
+    };
+    if !cfg.carry_first {
+        let approach = walk(task, spaces, state, pick, cfg, stop, rng, stats)?;
+        return carry(approach, rng, stats);
+    }
+    let (mut done, next) = carry(Vec::new(), rng, stats)?;
+    done.approach = walk(task, spaces, state, pick, cfg, stop, rng, stats)?;
+    Some((done, next))
 }
 
 /// The agent's walk from where it stands in `state` to `to`, if it has a path.

@@ -154,25 +154,14 @@ fn through_square(
             .length()
             .total_cmp(&(b.object_at - target).length())
     });
-    // The walk to a pick is the same for every place of its grasp.
-    let mut walks: Vec<(Vec2, Option<Vec<Vec2>>)> = Vec::new();
     let mut realised = 0;
     for f in found {
         if realised >= FREE_PLACES || opt.late() {
             return false;
         }
-        let walk = match walks.iter().find(|(p, _)| *p == f.pick) {
-            Some((_, w)) => w.clone(),
-            None => {
-                let w = free_places::approach(opt, &state, f.pick);
-                walks.push((f.pick, w.clone()));
-                w
-            }
-        };
-        let Some(walk) = walk else {
-            continue;
-        };
-        let Some(first) = free_places::carry(opt, &state, &f, &walk) else {
+        // The walk to a pick is the same for every place of its grasp: the space of `state`
+        // keeps it.
+        let Some(first) = free_places::pick_place(opt, &state, &f) else {
             continue;
         };
         realised += 1;
