@@ -17,11 +17,6 @@ pub struct SubSolveConfig {
     pub keyframe_attempts: usize,
     /// Distinct feasible grasps whose paths are tried.
     pub max_grasps: usize,
-    /// Plan each grasp's carry before the walk to it (else the walk first). The same paths
-    /// either way with a deterministic planner; what differs is the work: the query planned
-    /// second is skipped where the first fails. The search's walks fail more often (objects out
-    /// of reach), the optimizer's carries (steps re-realised from moved configurations).
-    pub carry_first: bool,
     pub motion: MotionConfig,
 }
 
@@ -30,7 +25,6 @@ impl Default for SubSolveConfig {
         Self {
             keyframe_attempts: 8,
             max_grasps: 4,
-            carry_first: false,
             motion: MotionConfig::default(),
         }
     }
@@ -53,10 +47,10 @@ pub enum SubFailure {
     PlaceBlocked,
     /// No grasp and place pair satisfies the mode-switch constraints.
     NoFeasibleKeyframe,
-    /// The agent has no path to a feasible grasp (where the walk is planned first: to any of
+    /// The agent has no path to a feasible grasp (where walks are planned first: to any of
     /// them; else: to any whose carry plans).
     NoPathToGrasp,
-    /// A feasible grasp has no carry path to the place (where the walk is planned first: any
+    /// A feasible grasp has no carry path to the place (where walks are planned first: any
     /// the agent reaches; else: any of them).
     NoCarryPath,
     /// The stop fired first: not a result about the subproblem, never recorded as one.
@@ -80,6 +74,42 @@ impl std::fmt::Display for SubFailure {
 pub struct SubStats {
     pub keyframes: KeyframeStats,
     pub motion_queries: usize,
+    /// Walks to a grasp and carries from one, planned and failed.
+    pub walks: Tally,
+    pub carries: Tally,
+}
+
+/// Queries planned and how many of them found no path.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Tally {
+    pub planned: usize,
+    pub failed: usize,
+}
+
+impl Tally {
+    /// Counts one query; `ok` when it found a path.
+    pub fn count(&mut self, ok: bool) {
+        self.planned += 1;
+        self.failed += usize::from(!ok);
+    }
+
+    /// The share that failed, with one failure and one success counted beforehand (one half
+    /// before anything was planned).
+    fn failure_rate(&self) -> f64 {
+        (self.failed + 1) as f64 / (self.planned + 2) as f64
+    }
+}
+
+impl SubStats {
+    /// Whether a grasp's carry should be planned before the walk to it: where carries have
+    /// failed more often than walks so far. Both must have a path, so the order changes only
+    /// the work (the query planned second is skipped where the first fails), never the paths of
+    /// a deterministic planner; the walk goes first while the two have failed alike. The
+    /// search's walks fail more often (objects out of reach), the optimizer's carries on some
+    /// scenes (steps re-realised from moved configurations).
+    pub fn carry_first(&self) -> bool {
+        self.carries.failure_rate() > self.walks.failure_rate()
+    }
 }
 
 /// A subgoal g = (o, z) of the paper: put object `object` at `place`.
@@ -162,10 +192,10 @@ pub fn sub_solve_in(
     if distinct.is_empty() {
         return Err(SubFailure::NoFeasibleKeyframe);
     }
-    // The walk to each grasp and its carry, in the configured order; the failure reported is
-    // the furthest stage any grasp reached.
+    // The walk to each grasp and its carry, the one that has failed more often first (see
+    // `SubStats::carry_first`); the failure reported is the furthest stage any grasp reached.
     let (walk, carry) = (0, 1);
-    let order = if cfg.carry_first {
+    let order = if stats.carry_first() {
         [carry, walk]
     } else {
         [walk, carry]
@@ -188,7 +218,16 @@ pub fn sub_solve_in(
                 )
             };
             stats.motion_queries += 1;
-            match motion::plan_in(&space, mover, from, to, &cfg.motion, stop, rng) {
+            let found = motion::plan_in(&space, mover, from, to, &cfg.motion, stop, rng);
+            if found != Err(MotionFailure::Stopped) {
+                let tally = if part == walk {
+                    &mut stats.walks
+                } else {
+                    &mut stats.carries
+                };
+                tally.count(found.is_ok());
+            }
+            match found {
                 Ok(p) => paths[part] = p,
                 Err(MotionFailure::Stopped) => return Err(SubFailure::Stopped),
                 Err(_) => break,

@@ -5,10 +5,12 @@ mod common;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use subgoal::keyframes::Place;
-use subgoal::plan::validate;
+use subgoal::plan::{validate, validate_motion};
 use subgoal::puzzle;
 use subgoal::state::State;
-use subgoal::subproblem::{SubFailure, SubSolveConfig, SubStats, Subgoal, sub_solve, to_plan};
+use subgoal::subproblem::{
+    SubFailure, SubSolveConfig, SubStats, Subgoal, Tally, sub_solve, to_plan,
+};
 use subgoal::task::Task;
 
 #[test]
@@ -130,4 +132,74 @@ fn a_goal_region_the_cube_fits_only_in_a_strip_of_width_zero_is_reached_in_one_p
                 .unwrap_or_else(|e| panic!("squeeze {squeeze}, seed {seed}: {e}"));
         }
     }
+}
+
+/// The order of a grasp's walk and carry follows which has failed more often so far, and it
+/// changes only the work: from the same seed, walk-first and carry-first solve the same
+/// subproblems with the same pick-places.
+#[test]
+fn walk_first_and_carry_first_give_the_same_pick_places() {
+    let mut fresh = SubStats::default();
+    assert!(
+        !fresh.carry_first(),
+        "the walk goes first while nothing failed"
+    );
+    fresh.carries.count(false);
+    assert!(fresh.carry_first());
+    fresh.walks.count(false);
+    assert!(
+        !fresh.carry_first(),
+        "the walk goes first while both failed alike"
+    );
+
+    let p = puzzle::load(&common::own("three-rows-open"))
+        .expect("loads")
+        .puzzle;
+    let w = Task::new(p.clone());
+    let x0 = State::start(&p);
+    let carry_first = SubStats {
+        carries: Tally {
+            planned: 10,
+            failed: 10,
+        },
+        ..SubStats::default()
+    };
+    assert!(carry_first.carry_first());
+    let (mut solved, mut failed) = (0, 0);
+    for o in 0..p.objects.len() {
+        let c = x0.objects[o];
+        let places = [
+            Place::InRegion(p.goal),
+            Place::At(c + subgoal::geometry::Vec2::new(0.3, 0.0)),
+            Place::At(c + subgoal::geometry::Vec2::new(0.0, -0.4)),
+            Place::At(c + subgoal::geometry::Vec2::new(-0.6, 0.2)),
+        ];
+        for place in places {
+            let g = Subgoal {
+                object: o,
+                place,
+                grasp: None,
+            };
+            let run = |mut stats: SubStats| {
+                let mut rng = ChaCha8Rng::seed_from_u64(11);
+                let cfg = SubSolveConfig::default();
+                let stop = subgoal::stop::Stop::never();
+                let r = sub_solve(&w, &x0, g, &cfg, &stop, &mut rng, &mut stats);
+                (r, stats)
+            };
+            let (a, sa) = run(SubStats::default());
+            let (b, sb) = run(carry_first);
+            match (a, b) {
+                (Ok(a), Ok(b)) => {
+                    assert_eq!(a, b, "object {o} to {place:?}");
+                    validate_motion(&p, &to_plan(&p, &[a.0])).unwrap_or_else(|e| panic!("{e}"));
+                    solved += 1;
+                }
+                (Err(_), Err(_)) => failed += 1,
+                (a, b) => panic!("object {o} to {place:?}: {a:?} against {b:?}"),
+            }
+            assert_eq!(sa.keyframes, sb.keyframes);
+        }
+    }
+    assert!(solved > 0 && failed > 0, "{solved} solved, {failed} failed");
 }

@@ -15,8 +15,11 @@ use crate::geometry::{
 /// path they return passes the validator with room for rounding.
 pub const PLAN_MARGIN: f64 = COLLISION_TOLERANCE / 2.0;
 
-/// Side of the broad-phase buckets, meters.
-const BUCKET: f64 = 0.25;
+/// Side of the broad-phase buckets, meters. Every space builds its buckets, and an obstacle is
+/// listed in every bucket within [`REACH`] of it, so small buckets cost more to build than they
+/// save in tests: measured on O-Room, the Maze, maze-hard and generated route scenes, 0.25 m
+/// took 2-11 % more instructions than 0.5 m, and 1 m at most 3 % fewer.
+const BUCKET: f64 = 0.5;
 /// How far [`CSpace::clearance`] looks, meters: it reports at most this.
 const REACH: f64 = 0.5;
 

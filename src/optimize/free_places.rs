@@ -87,13 +87,13 @@ pub(super) fn carry(
 }
 
 /// The carry of keyframes `f` from `state` and the walk to its pick, in the order
-/// [`crate::subproblem::SubSolveConfig::carry_first`] says.
+/// [`crate::subproblem::SubStats::carry_first`] says.
 pub(super) fn pick_place(
     opt: &mut Optimizer<'_>,
     state: &State,
     f: &Keyframes,
 ) -> Option<(PickPlace, State)> {
-    if !opt.cfg.sub.carry_first {
+    if !opt.stats.carry_first() {
         let walk = approach(opt, state, f.pick)?;
         return carry(opt, state, f, &walk);
     }

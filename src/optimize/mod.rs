@@ -88,12 +88,10 @@ pub struct OptimizeConfig {
 
 impl OptimizeConfig {
     /// The optimizer's settings re-planning carries as `sub` does, with the lattice's
-    /// expansions per query capped at [`OPTIMIZE_EXPANSIONS`] and each carry planned before
-    /// the walk to it (most of the optimizer's failed steps fail in the carry).
+    /// expansions per query capped at [`OPTIMIZE_EXPANSIONS`].
     pub fn with_sub(mut sub: SubSolveConfig) -> Self {
         sub.motion.lattice.max_expansions =
             sub.motion.lattice.max_expansions.min(OPTIMIZE_EXPANSIONS);
-        sub.carry_first = true;
         Self {
             sub,
             regrasp_attempts: 8,

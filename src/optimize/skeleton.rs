@@ -10,7 +10,7 @@ use rand::Rng;
 
 use crate::geometry::{Grasp, Mover, Vec2};
 use crate::keyframes::{self, Place};
-use crate::motion::{self, Spaces};
+use crate::motion::{self, MotionFailure, Spaces};
 use crate::plan::{Plan, Segment};
 use crate::state::State;
 use crate::stop::Stop;
@@ -220,7 +220,7 @@ const EXACT_GRASPS: usize = 4;
 
 /// Object `object` carried to `place` with the given grasp offset: the approach to
 /// `object - offset` and the carry to `place - offset`, both planned; `None` if either has no
-/// path. With [`SubSolveConfig::carry_first`] (the optimizer's) the carry is planned first.
+/// path, in the order [`SubStats::carry_first`] says.
 #[allow(clippy::too_many_arguments)]
 pub fn with_grasp(
     task: &Task,
@@ -241,7 +241,7 @@ pub fn with_grasp(
             task, spaces, state, grasp, place, approach, cfg, stop, rng, stats,
         )
     };
-    if !cfg.carry_first {
+    if !stats.carry_first() {
         let approach = walk(task, spaces, state, pick, cfg, stop, rng, stats)?;
         return carry(approach, rng, stats);
     }
@@ -264,7 +264,11 @@ pub fn walk(
 ) -> Option<Vec<Vec2>> {
     stats.motion_queries += 1;
     let space = spaces.of(task.world(), &state.objects, Mover::Free);
-    motion::plan_in(&space, Mover::Free, state.agent, to, &cfg.motion, stop, rng).ok()
+    let found = motion::plan_in(&space, Mover::Free, state.agent, to, &cfg.motion, stop, rng);
+    if found != Err(MotionFailure::Stopped) {
+        stats.walks.count(found.is_ok());
+    }
+    found.ok()
 }
 
 /// The carry with `grasp` from `state` to `place` (the object's center), after the walk
@@ -288,7 +292,11 @@ pub fn carry_after(
     stats.motion_queries += 1;
     let mover = Mover::Carry(grasp);
     let cs = spaces.of(task.world(), &state.objects, mover);
-    let carry = motion::plan_in(&cs, mover, pick, at, &cfg.motion, stop, rng).ok()?;
+    let found = motion::plan_in(&cs, mover, pick, at, &cfg.motion, stop, rng);
+    if found != Err(MotionFailure::Stopped) {
+        stats.carries.count(found.is_ok());
+    }
+    let carry = found.ok()?;
     let next = state.with_moved(object, place, at);
     Some((
         PickPlace {
