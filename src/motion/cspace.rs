@@ -260,8 +260,9 @@ impl CSpace {
         self.limits
     }
 
-    /// The obstacles within [`REACH`] of the bucket of `p` (none outside the grid).
-    fn near(&self, p: Vec2) -> &[u32] {
+    /// The obstacles within [`REACH`] of the bucket of `p` (none outside the grid), by index
+    /// in [`CSpace::obstacles`]: every obstacle `p` is inside of, among them.
+    pub(super) fn near(&self, p: Vec2) -> &[u32] {
         let x = ((p.x - self.grid_lo.x) / BUCKET).floor() as i64;
         let y = ((p.y - self.grid_lo.y) / BUCKET).floor() as i64;
         if x < 0 || y < 0 || x >= self.grid_w || y >= self.grid_h {

@@ -208,11 +208,15 @@ impl Roadmap {
     /// The roadmap of the C-space `cs`.
     pub fn new(cs: &CSpace) -> Self {
         let mut obstacles = Vec::with_capacity(cs.obstacles().len());
+        // The roadmap obstacle of each C-obstacle (`u32::MAX` for one that vanished).
+        let mut kept = Vec::with_capacity(cs.obstacles().len());
         for o in cs.obstacles() {
             // Thinner than the shrink: the model lets the mover through.
             let Some(CObstacle { core, radius, .. }) = o.shrunk(SHRINK) else {
+                kept.push(u32::MAX);
                 continue;
             };
+            kept.push(obstacles.len() as u32);
             let (lo, hi) = core.bounds();
             obstacles.push(Rounded {
                 lo: lo - Vec2::splat(radius),
@@ -225,9 +229,15 @@ impl Roadmap {
         for (i, o) in obstacles.iter().enumerate() {
             for (center, cone_start, width) in corner_cones(o.core.vertices()) {
                 // The whole circle lies in obstacle j when its center is at least this radius
-                // inside j's rounded shape (signed distance is 1-Lipschitz).
-                let covered = obstacles.iter().enumerate().any(|(j, q)| {
-                    j != i && q.clearance(center) <= -o.radius + SLACK && q.clearance(center) < 0.0
+                // inside j's rounded shape (signed distance is 1-Lipschitz). Only obstacles
+                // the center is inside of can cover it, and the C-space's bucket of the center
+                // lists all of those (and more: every one within its reach).
+                let covered = cs.near(center).iter().any(|&c| {
+                    let j = kept[c as usize];
+                    j != u32::MAX && j as usize != i && {
+                        let d = obstacles[j as usize].clearance(center);
+                        d <= -o.radius + SLACK && d < 0.0
+                    }
                 });
                 if !covered {
                     circles.push(Circle::new(center, o.radius, cone_start, width).owned_by(i));
