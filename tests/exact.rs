@@ -289,6 +289,77 @@ fn spaces_keep_a_space_per_configuration_and_its_answers_match_fresh_ones() {
     assert_ne!(by_exact, by_lattice, "each setting has its own answer");
 }
 
+/// A query whose straight segment is free is answered without the roadmap; the answer is the
+/// one the roadmap search gives, also for segments that graze an obstacle within the shrink
+/// (sharp and rounded walls at random angles, ends drawn near their outlines).
+#[test]
+fn straight_answers_match_the_roadmap_search() {
+    let mut rng = ChaCha8Rng::seed_from_u64(21);
+    let (mut straight, mut bent) = (0, 0);
+    for scene in 0..12 {
+        let walls = (0..5)
+            .map(|i| {
+                let c = Vec2::new(rng.random_range(-1.4..1.4), rng.random_range(-1.4..1.4));
+                let mut w = wall(
+                    &format!("w{scene}-{i}"),
+                    c,
+                    [rng.random_range(0.05..0.8), rng.random_range(0.05..0.8)],
+                    rng.random_range(0.0..std::f64::consts::PI),
+                );
+                if i % 2 == 1 {
+                    w.shape.radius = 0.02;
+                }
+                w
+            })
+            .collect();
+        let mut p = arena(walls);
+        p.objects[0].shape.center = [1.8, 1.8];
+        let w = World::new(&p);
+        let os = objects(&p);
+        let space = motion::Space::of(&w, &os, Mover::Free);
+        let mut ends = Vec::new();
+        while ends.len() < 40 {
+            let q = Vec2::new(rng.random_range(-1.9..1.9), rng.random_range(-1.9..1.9));
+            // Pulled onto the nearest outline, then a few micrometres out or in.
+            let q = match space.nearest(q) {
+                Some((_, o)) if rng.random_bool(0.6) => {
+                    let on = o.nearest_outline_point(q);
+                    let d = q - on;
+                    on + d.normalize_or_zero() * rng.random_range(-2e-5..4e-5)
+                }
+                _ => q,
+            };
+            if space.is_free(q) {
+                ends.push(q);
+            }
+        }
+        let cfg = MotionConfig::default();
+        for pair in ends.chunks(2) {
+            let (s, g) = (pair[0], pair[1]);
+            let answer = motion::plan_in(&space, Mover::Free, s, g, &cfg, &Stop::never(), &mut rng);
+            match exact(&space, s, g) {
+                ExactOutcome::Found(path) => {
+                    assert_eq!(answer.as_ref(), Ok(&path), "{s} to {g}");
+                    if path.len() == 2 {
+                        straight += 1;
+                    } else {
+                        bent += 1;
+                    }
+                }
+                ExactOutcome::NoPath => {
+                    assert_eq!(answer, Err(motion::MotionFailure::NoPath), "{s} to {g}")
+                }
+                // The lattice answers those.
+                _ => {}
+            }
+        }
+    }
+    assert!(
+        straight > 20 && bent > 20,
+        "{straight} straight, {bent} bent"
+    );
+}
+
 /// The length of the shortest path on a 16-connected grid of `h` meters over the C-space,
 /// every node and edge checked exactly, then shortcut: a valid path, so never shorter than the
 /// true shortest.

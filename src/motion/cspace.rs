@@ -303,6 +303,12 @@ impl CSpace {
 
     /// Whether the straight motion from `a` to `b` is free, exactly.
     pub fn segment_free(&self, a: Vec2, b: Vec2) -> bool {
+        self.segment_within(a, b, PLAN_MARGIN)
+    }
+
+    /// Whether the straight motion from `a` to `b` stays within the limits and penetrates no
+    /// C-obstacle deeper than `depth` meters (`0 <= depth <= PLAN_MARGIN`).
+    pub fn segment_within(&self, a: Vec2, b: Vec2, depth: f64) -> bool {
         if !self.within_limits(a) || !self.within_limits(b) {
             return false;
         }
@@ -315,7 +321,7 @@ impl CSpace {
             let q = a + (b - a) * ((k + 1) as f64 / pieces as f64);
             self.near((p + q) / 2.0).iter().all(|&i| {
                 let o = &self.obstacles[i as usize];
-                o.core.segment_at_least(p, q, o.radius - PLAN_MARGIN)
+                o.core.segment_at_least(p, q, o.radius - depth)
             })
         })
     }

@@ -160,6 +160,12 @@ fn found(path: Option<Vec<Vec2>>, stop: &Stop) -> Result<Vec<Vec2>, MotionFailur
     }
 }
 
+/// Penetration (meters) below which a straight segment is taken without the roadmap: the
+/// roadmap's obstacles are the C-obstacles shrunk by [`roadmap::SHRINK`], so a segment that
+/// penetrates none deeper than that misses them all, and the exact planner returns it. A
+/// nanometre less keeps rounding from deciding otherwise than the roadmap's own test.
+const STRAIGHT: f64 = roadmap::SHRINK - 1e-9;
+
 /// [`plan_in`] for the planners that need no randomness: the exact planner (falling back to the
 /// lattice where it cannot answer), or the lattice for any other choice. `start` and `goal`
 /// must be free.
@@ -172,6 +178,11 @@ pub fn deterministic_path(
     stop: &Stop,
 ) -> Result<Vec<Vec2>, MotionFailure> {
     if cfg.planner == Planner::Exact {
+        // A straight segment the shrunk obstacles leave free is the exact planner's answer;
+        // deciding that on the C-space itself spares building the roadmap (see `STRAIGHT`).
+        if space.segment_within(start, goal, STRAIGHT) {
+            return Ok(vec![start, goal]);
+        }
         match exact_path_in(space.roadmap(), space, start, goal, &cfg.exact, stop) {
             ExactOutcome::Found(p) => return Ok(p),
             ExactOutcome::NoPath | ExactOutcome::Budget => return Err(MotionFailure::NoPath),
