@@ -145,6 +145,21 @@ pub fn realise_step(
     rng: &mut impl Rng,
     stats: &mut SubStats,
 ) -> Option<(PickPlace, State)> {
+    // The object carried to `z` with grasp offset `offset` ([`with_grasp`]).
+    let to_with = |z, offset, rng: &mut _, stats: &mut _| {
+        with_grasp(
+            task,
+            spaces,
+            state,
+            step.object,
+            z,
+            offset,
+            cfg,
+            stop,
+            rng,
+            stats,
+        )
+    };
     if let Some(offset) = step.grasp {
         // A region: the place nearest the region's center that keeps the grasp.
         let z = match step.place {
@@ -166,18 +181,7 @@ pub fn realise_step(
             Place::Anywhere(_) => None,
         };
         if let Some(z) = z
-            && let Some(done) = with_grasp(
-                task,
-                spaces,
-                state,
-                step.object,
-                z,
-                offset,
-                cfg,
-                stop,
-                rng,
-                stats,
-            )
+            && let Some(done) = to_with(z, offset, rng, stats)
         {
             return Some(done);
         }
@@ -197,21 +201,7 @@ pub fn realise_step(
     let world = task.world();
     keyframes::exact_point_keyframes(world, state, step.object, z, EXACT_GRASPS)
         .into_iter()
-        .find_map(|k| {
-            let offset = k.grasp.offset;
-            with_grasp(
-                task,
-                spaces,
-                state,
-                step.object,
-                z,
-                offset,
-                cfg,
-                stop,
-                rng,
-                stats,
-            )
-        })
+        .find_map(|k| to_with(z, k.grasp.offset, rng, stats))
 }
 
 /// Grasps from the explicit free set a point place is re-planned with at most, where the
