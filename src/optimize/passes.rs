@@ -4,9 +4,9 @@
 use super::Optimizer;
 use super::free_places::square;
 use super::skeleton::{Realised, Step, with_grasp};
-use crate::geometry::{Mover, Vec2};
+use crate::geometry::Vec2;
 use crate::keyframes::{self, Place};
-use crate::motion::{self, length};
+use crate::motion::length;
 use crate::plan::POSITION_EPS;
 
 /// Whether carry `k` of `r` leaves its object where it was.
@@ -211,20 +211,11 @@ fn next_approach(opt: &mut Optimizer<'_>, k: usize, agent: Vec2) -> Option<Optio
         return Some(None);
     };
     let pick = next.carry.first().copied()?;
-    let objects = &opt.best.states[k + 1].objects;
-    opt.stats.motion_queries += 1;
-    let space = opt.spaces.of(opt.task.world(), objects, Mover::Free);
-    motion::plan_in(
-        &space,
-        Mover::Free,
+    let from = crate::state::State {
         agent,
-        pick,
-        &opt.cfg.sub.motion,
-        &opt.stop,
-        &mut opt.rng,
-    )
-    .ok()
-    .map(Some)
+        objects: opt.best.states[k + 1].objects.clone(),
+    };
+    super::free_places::approach(opt, &from, pick).map(Some)
 }
 
 /// For every carry, the grasp (and for the goal object's last carry, the place in the goal
