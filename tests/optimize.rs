@@ -341,6 +341,25 @@ fn three_rows_of_plugged_gaps_take_their_minimum_of_four_pick_places() {
 }
 
 #[test]
+fn a_box_set_aside_where_the_cube_stood_is_set_aside_elsewhere_and_the_cube_stays() {
+    // Three rows turned by -41 degrees: at this seed the plan moves the cube aside, puts the
+    // first box where the cube stood, and carries the cube twice more. The make-way pass drops
+    // the cube's first carry while the box goes elsewhere, and the plan reaches its minimum.
+    let p = load("three-rows-open-41");
+    let (without, with) = off_and_on(&p, 6575395788331449543, |c, make_way| OptimizeConfig {
+        make_way,
+        ..c
+    });
+    assert!(
+        without.optimized.carries > 4,
+        "without: {:?}",
+        without.optimized
+    );
+    assert_eq!(with.optimized.carries, 4, "make way: {:?}", with.optimized);
+    assert!(with.accepted[0] > without.accepted[0]);
+}
+
+#[test]
 fn a_seed_reproduces_the_optimized_plan() {
     let p = load("wall-regrasp");
     let (raw_a, a) = solve_and_optimize(&p, 1);

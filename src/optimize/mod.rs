@@ -38,12 +38,15 @@
 //! ([`nudge`]); after a nudge is taken the passes run again (at most twice as many rounds in
 //! all); where no nudge is taken, likewise the split through extreme places ([`split`]), and
 //! where that takes nothing either, the goal object's runs merged into one carry that ends near
-//! where they did. The fourth pass runs once, in plan order. Paths are planned by the same
+//! where they did, and last a carry dropped while another run of carries goes elsewhere in one
+//! carry, where that object stood in the way of the plan without the carry ([`make_way`]).
+//! The fourth pass runs once, in plan order. Paths are planned by the same
 //! motion planner as the search's ([`crate::motion`]). One seeded RNG drives the keyframe
 //! program: the same plan and seed give the same result. The result is never worse than the
 //! input: pick-places never increase, and the length never exceeds the input's.
 
 mod free_places;
+pub mod make_way;
 pub mod nudge;
 mod passes;
 pub mod relocate;
@@ -84,6 +87,9 @@ pub struct OptimizeConfig {
     /// Whether settled plans get runs of the goal object's carries merged into one carry that
     /// ends near where they did (the merge pass's `merge_near`).
     pub merge_near: bool,
+    /// Whether settled plans get the make-way pass ([`make_way`]): a carry dropped while an
+    /// earlier run of carries becomes one carry to a new place.
+    pub make_way: bool,
 }
 
 impl OptimizeConfig {
@@ -101,6 +107,7 @@ impl OptimizeConfig {
             nudge: true,
             split_free: true,
             merge_near: true,
+            make_way: true,
         }
     }
 }
@@ -360,7 +367,14 @@ pub fn optimize_until(
             0
         };
         accepted[1] += split + near;
-        if nudged + split + near == 0 || opt.late() {
+        // Last, carries dropped by setting an earlier object aside elsewhere.
+        let made_way = if cfg.make_way && nudged + split + near == 0 && more && !opt.late() {
+            make_way::make_way(&mut opt)
+        } else {
+            0
+        };
+        accepted[0] += made_way;
+        if nudged + split + near + made_way == 0 || opt.late() {
             break;
         }
     }
