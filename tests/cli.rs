@@ -198,3 +198,24 @@ fn unsolvable_puzzles_are_warned_about_and_end_at_once() {
         assert!(out.contains("1 iterations, 0 subproblems"), "{name}: {out}");
     }
 }
+
+#[test]
+fn solve_into_a_closed_pipe_finishes_its_plan_without_a_panic() {
+    // `subgoal solve ... | head -1`: the reader is gone before the plan is printed.
+    let plan = tmp("closed-pipe-plan.json");
+    let _ = std::fs::remove_file(&plan);
+    let puzzle = common::own("four-blocks");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+        .args(["solve", s(&puzzle), "--seed", "3", "--plan-out", s(&plan)])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("runs");
+    drop(child.stdout.take());
+    let o = child.wait_with_output().expect("ends");
+    let (_, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    let o = subgoal(&["validate", s(&puzzle), "--plan", s(&plan)]);
+    assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
+}

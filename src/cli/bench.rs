@@ -130,7 +130,7 @@ fn report(
         eprintln!("warning: {w}");
     }
     for f in &files.written {
-        println!("wrote {}", f.display());
+        out!("wrote {}", f.display());
     }
     Ok(())
 }
@@ -143,7 +143,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
         }
         let paper = paper_table(r.paper.as_deref())?;
         let out = r.out.unwrap_or_else(|| r.dirs[0].clone());
-        println!("{} runs from {} folder(s)", records.len(), r.dirs.len());
+        out!("{} runs from {} folder(s)", records.len(), r.dirs.len());
         report(&records, &out, paper.as_ref())?;
         return Ok(0);
     }
@@ -227,7 +227,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     })?;
     bar.finish_and_clear();
     let solved = records.iter().filter(|r| r.solved).count();
-    println!("{} runs recorded, {solved} solved", records.len());
+    out!("{} runs recorded, {solved} solved", records.len());
     report(&records, &args.out, paper.as_ref())?;
     Ok(0)
 }

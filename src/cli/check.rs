@@ -67,7 +67,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                     .rai
                     .as_ref()
                     .map_or(String::new(), |r| format!("; read as {}", r.read_as));
-                println!("{}: ok: {}{dialect}", f.display(), summary(&l.puzzle));
+                out!("{}: ok: {}{dialect}", f.display(), summary(&l.puzzle));
                 if l.puzzle.goal_object().is_some()
                     && let Some(reason) = prove_unsolvable(&Task::new(l.puzzle.clone()))
                 {

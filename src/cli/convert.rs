@@ -84,7 +84,7 @@ pub fn import(args: ImportArgs) -> anyhow::Result<u8> {
             }),
             frames: r.map(|r| &r.sources),
         };
-        println!(
+        out!(
             "{}",
             serde_json::to_string_pretty(&out).context("cannot write the puzzle as JSON")?
         );
@@ -95,7 +95,7 @@ pub fn import(args: ImportArgs) -> anyhow::Result<u8> {
             puzzle::save_toml(&loaded.puzzle, &out)?;
             eprintln!("wrote {}", out.display());
         }
-        None => print!(
+        None => out_inline!(
             "{}",
             puzzle::to_toml_string(&loaded.puzzle).context("cannot write the puzzle as TOML")?
         ),

@@ -66,7 +66,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let index_path = args.out.join("index.csv");
     subgoal::fsutil::write_atomic(&index_path, index.as_bytes())
         .with_context(|| format!("cannot write {}", index_path.display()))?;
-    println!(
+    out!(
         "wrote {} scenes to {} ({occluded} occluded, {} in sight) and {}",
         args.count,
         args.out.display(),

@@ -1,6 +1,24 @@
 //! Subcommands of the `subgoal` binary. Each returns its process exit code; errors meant for
 //! people are printed to stderr here, never as panics.
 
+/// `println!` to standard output that ignores write errors: output piped into a reader that
+/// has gone (`subgoal solve ... | head`) must not end the run with a panic, so that its files
+/// (plans, recordings) are still written.
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
+
+/// `print!` to standard output that ignores write errors (see `out!`).
+macro_rules! out_inline {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), $($t)*);
+    }};
+}
+
 mod bench;
 mod check;
 mod convert;

@@ -69,7 +69,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
         Some(path) => {
             let plan = Plan::load(path)?;
             if let Err(e) = validate(&p, &plan) {
-                println!("invalid plan, not rendered: {e}");
+                out!("invalid plan, not rendered: {e}");
                 return Ok(1);
             }
             Some(plan)
@@ -80,7 +80,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     if let Some(out) = &args.png {
         let img = render::still(&mut r, &p, plan.as_ref(), args.size)?;
         render::write_png(&img, out)?;
-        println!(
+        out!(
             "wrote {} ({}x{}, {})",
             out.display(),
             args.size[0],
@@ -96,7 +96,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             max_frames: args.max_frames,
         };
         let n = render::write_gif(&mut r, &p, plan, &o, out)?;
-        println!("wrote {} ({n} frames, {})", out.display(), r.adapter);
+        out!("wrote {} ({n} frames, {})", out.display(), r.adapter);
     }
     Ok(0)
 }

@@ -31,11 +31,11 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let p = loaded.puzzle;
     let plan = Plan::load(&args.plan)?;
     if let Err(e) = validate(&p, &plan) {
-        println!("invalid plan, not recorded: {e}");
+        out!("invalid plan, not recorded: {e}");
         return Ok(1);
     }
     record(&p, &plan, &args.rerun)?;
-    println!("wrote {}", args.rerun.display());
+    out!("wrote {}", args.rerun.display());
     Ok(0)
 }
 

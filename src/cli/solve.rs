@@ -221,17 +221,18 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             // Re-checked here too: the binary reports nothing the validator has not accepted.
             let summary = validate(&p, &plan)
                 .map_err(|e| anyhow::anyhow!("internal error: the plan found is invalid: {e}"))?;
-            println!("solved {} with {name} (seed {}):", p.name, args.seed);
+            out!("solved {} with {name} (seed {}):", p.name, args.seed);
             for (k, line) in describe(&plan).iter().enumerate() {
-                println!("  {}. {line}", k + 1);
+                out!("  {}. {line}", k + 1);
             }
-            println!(
+            out!(
                 "path length {:.3} m, {} pick-places",
-                summary.length, summary.carries
+                summary.length,
+                summary.carries
             );
-            println!("{counts}");
+            out!("{counts}");
             if let Some(o) = &optimized {
-                println!(
+                out!(
                     "raw plan: path length {:.3} m, {} pick-places; optimized in {:.3} s ({} removed, {} merged, {} re-placed, {} regrasped{})",
                     o.raw.length,
                     o.raw.carries,
@@ -248,7 +249,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                 );
             }
             if let Some((rounds, n, time, first)) = improved {
-                println!(
+                out!(
                     "improved {n} times in {rounds} rounds ({:.3} s) from path length {:.3} m, {} pick-places",
                     time.as_secs_f64(),
                     first.length,
@@ -266,34 +267,37 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                 .unsolvable()
                 .map(ToString::to_string)
                 .unwrap_or_default();
-            println!("not solved: {} cannot be solved: {reason}", p.name);
-            println!("{counts}");
+            out!("not solved: {} cannot be solved: {reason}", p.name);
+            out!("{counts}");
             Ok(1)
         }
         Status::Exhausted => {
-            println!(
+            out!(
                 "not solved: {} with {name} (seed {}) exhausted its configurations",
-                p.name, args.seed
+                p.name,
+                args.seed
             );
-            println!("{counts}");
+            out!("{counts}");
             Ok(1)
         }
         Status::Capped => {
-            println!(
+            out!(
                 "not solved: {} with {name} (seed {}) stopped at the cap of {} configurations (--max-configurations)",
                 p.name,
                 args.seed,
                 search.nodes().len()
             );
-            println!("{counts}");
+            out!("{counts}");
             Ok(1)
         }
         Status::Running => {
-            println!(
+            out!(
                 "not solved: {} with {name} (seed {}) ran out of time ({} s)",
-                p.name, args.seed, args.timeout
+                p.name,
+                args.seed,
+                args.timeout
             );
-            println!("{counts}");
+            out!("{counts}");
             Ok(1)
         }
     }

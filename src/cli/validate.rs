@@ -28,7 +28,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let plan = Plan::load(&args.plan)?;
     match plan::validate(&loaded.puzzle, &plan) {
         Ok(s) => {
-            println!(
+            out!(
                 "valid: {} segments, {} pick-places, path length {:.3} m",
                 plan.segments.len(),
                 s.carries,
@@ -37,7 +37,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             Ok(0)
         }
         Err(e) => {
-            println!("invalid: {e}");
+            out!("invalid: {e}");
             Ok(1)
         }
     }
