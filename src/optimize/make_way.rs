@@ -1,4 +1,4 @@
-//! Make way: a carry that the remove pass cannot drop because an object that an earlier run of
+//! Make way: a carry that the remove pass cannot drop because an object that another run of
 //! carries set aside stands where the plan without it needs room.
 //!
 //! The search sets obstacles aside wherever its subgoal happened to fall, and then works round
@@ -17,7 +17,7 @@ use super::relocate::fingerprint;
 use super::skeleton::{Realised, Step};
 use crate::keyframes::Place;
 
-/// Earlier runs tried per carry, those whose object ends nearest the carry's object first.
+/// Other runs tried per carry, those whose object ends nearest the carry's object first.
 const RUNS: usize = 2;
 /// New places drawn per kind of place for one run (each a realisation of the rest of the plan).
 const DRAWS: usize = 3;
@@ -26,12 +26,12 @@ const SALT: u64 = 0x6d61_6b65_7761_7900;
 
 /// The maximal runs of consecutive carries of one object in `r`, as inclusive index ranges.
 fn runs(r: &Realised) -> Vec<(usize, usize)> {
-    let mut out: Vec<(usize, usize)> = Vec::new();
-    for (k, s) in r.steps.iter().enumerate() {
-        match out.last_mut() {
-            Some((i, j)) if r.steps[*i].grasp.object == s.grasp.object => *j = k,
-            _ => out.push((k, k)),
-        }
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < r.steps.len() {
+        let j = r.run_end(i);
+        out.push((i, j));
+        i = j + 1;
     }
     out
 }

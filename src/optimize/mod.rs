@@ -87,8 +87,8 @@ pub struct OptimizeConfig {
     /// Whether settled plans get runs of the goal object's carries merged into one carry that
     /// ends near where they did (the merge pass's `merge_near`).
     pub merge_near: bool,
-    /// Whether settled plans get the make-way pass ([`make_way`]): a carry dropped while an
-    /// earlier run of carries becomes one carry to a new place.
+    /// Whether settled plans get the make-way pass ([`make_way`]): a carry dropped while
+    /// another run of carries becomes one carry to a new place.
     pub make_way: bool,
 }
 
@@ -367,7 +367,7 @@ pub fn optimize_until(
             0
         };
         accepted[1] += split + near;
-        // Last, carries dropped by setting an earlier object aside elsewhere.
+        // Last, carries dropped by setting another object aside elsewhere.
         let made_way = if cfg.make_way && nudged + split + near == 0 && more && !opt.late() {
             make_way::make_way(&mut opt)
         } else {

@@ -49,9 +49,8 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
     // The detour is this carry's walk, or a later walk among the carries of the same object
     // that follow it: a nudge at the start of the run lets all of them be planned again.
     let here = is_detour(&opt.best.steps[k].approach, reach);
-    let later = opt.best.steps[k + 1..]
+    let later = opt.best.steps[k + 1..=opt.best.run_end(k)]
         .iter()
-        .take_while(|s| s.grasp.object == o)
         .any(|s| is_detour(&s.approach, reach));
     if !here && !later {
         return false;

@@ -48,10 +48,7 @@ pub(super) fn merge(opt: &mut Optimizer<'_>) -> usize {
     let mut i = 0;
     while i < opt.best.steps.len() && !opt.late() {
         let o = opt.best.steps[i].grasp.object;
-        let mut last = i;
-        while last + 1 < opt.best.steps.len() && opt.best.steps[last + 1].grasp.object == o {
-            last += 1;
-        }
+        let last = opt.best.run_end(i);
         // Then a later carry of the same object, with others between: carry i puts the
         // object where carry j would, and carry j goes.
         let later: Vec<usize> = (last + 1..opt.best.steps.len())
@@ -133,10 +130,7 @@ pub(super) fn merge_near(opt: &mut Optimizer<'_>) -> usize {
             continue;
         }
         let n = opt.best.steps.len();
-        let mut last = i;
-        while last + 1 < n && opt.best.steps[last + 1].grasp.object == goal {
-            last += 1;
-        }
+        let last = opt.best.run_end(i);
         for j in (i + 1..=last.min(n.saturating_sub(2))).rev() {
             let skeleton = opt.best.skeleton();
             let Place::At(z) = skeleton[j].place else {

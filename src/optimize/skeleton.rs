@@ -52,6 +52,17 @@ impl Realised {
             .collect()
     }
 
+    /// The last carry of the run of consecutive carries of carry `i`'s object that starts at
+    /// `i` (`i` itself when the next carry moves another object). Requires `i < steps.len()`.
+    pub fn run_end(&self, i: usize) -> usize {
+        let o = self.steps[i].grasp.object;
+        let more = self.steps[i + 1..]
+            .iter()
+            .take_while(|s| s.grasp.object == o)
+            .count();
+        i + more
+    }
+
     /// The first `k` steps (and the `k + 1` configurations they pass through).
     pub fn prefix(&self, k: usize) -> Realised {
         Realised {
