@@ -219,3 +219,24 @@ fn solve_into_a_closed_pipe_finishes_its_plan_without_a_panic() {
     let o = subgoal(&["validate", s(&puzzle), "--plan", s(&plan)]);
     assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
 }
+
+#[test]
+fn messages_into_a_closed_stderr_pipe_end_with_their_exit_code_not_a_panic() {
+    // `subgoal ... 2>&1 | head` once the reader has gone: every write to standard error fails
+    // with a broken pipe. The read end is closed before the run starts, so every write fails.
+    for args in [
+        &["check", "no/such/puzzle.toml"][..],
+        &["solve", "no/such/puzzle.toml"][..],
+    ] {
+        let (reader, writer) = std::io::pipe().expect("a pipe");
+        drop(reader);
+        let status = Command::new(env!("CARGO_BIN_EXE_subgoal"))
+            .args(args)
+            .stdout(std::process::Stdio::null())
+            .stderr(writer)
+            .status()
+            .expect("runs");
+        // 2: bad input, as with standard error open (101 would be a panic).
+        assert_eq!(status.code(), Some(2), "{args:?}");
+    }
+}

@@ -1,6 +1,7 @@
 //! Frame timing: the mean interval between frames and eframe's CPU time per frame, shown in
 //! the status bar and, with `SUBGOAL_FRAME_STATS=1`, printed to stderr every 2 s.
 
+use std::io::Write as _;
 use std::time::Instant;
 
 /// Frame timing, for the status bar (and stderr with `SUBGOAL_FRAME_STATS=1`).
@@ -44,9 +45,14 @@ impl FrameStats {
             let n = f64::from(self.frames);
             self.shown = (self.interval_sum / n, self.cpu_sum / n);
             if self.print {
-                eprintln!(
+                // A closed standard error must not end the editor (and its unsaved work).
+                let _ = writeln!(
+                    std::io::stderr(),
                     "frames {}: interval {:.1} ms, cpu {:.2} ms, {} configurations",
-                    self.frames, self.shown.0, self.shown.1, nodes
+                    self.frames,
+                    self.shown.0,
+                    self.shown.1,
+                    nodes
                 );
             }
             self.frames = 0;

@@ -114,7 +114,7 @@ fn paper_table(given: Option<&Path>) -> anyhow::Result<Option<PaperTable>> {
             return Ok(Some(PaperTable::load(&c)?));
         }
     }
-    eprintln!(
+    err!(
         "note: the paper's Table I (paper-table1.csv) was not found; the reports show our numbers only"
     );
     Ok(None)
@@ -127,7 +127,7 @@ fn report(
 ) -> anyhow::Result<()> {
     let files = bench::write_reports(records, out, paper)?;
     for w in &files.warnings {
-        eprintln!("warning: {w}");
+        err!("warning: {w}");
     }
     for f in &files.written {
         out!("wrote {}", f.display());
@@ -139,7 +139,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     if let Some(Sub::Report(r)) = args.command {
         let (records, dropped) = bench::read_folders(&r.dirs)?;
         if dropped > 0 {
-            eprintln!("note: {dropped} duplicate runs dropped (the same run in several files)");
+            err!("note: {dropped} duplicate runs dropped (the same run in several files)");
         }
         let paper = paper_table(r.paper.as_deref())?;
         let out = r.out.unwrap_or_else(|| r.dirs[0].clone());
@@ -203,7 +203,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     let paper = paper_table(args.paper.as_deref())?;
     let existing = bench::read_runs(&args.out.join(bench::RUNS_FILE))?;
     let (todo, already) = bench::pending(&spec, &existing)?;
-    eprintln!(
+    err!(
         "{} scenes, {} methods: {} runs to do, {already} already recorded in {}; {threads} at once",
         spec.scenes.len(),
         spec.methods.len(),

@@ -60,7 +60,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             Ok(l) => {
                 if args.verbose {
                     for n in &l.notes {
-                        eprintln!("note: {n}");
+                        err!("note: {n}");
                     }
                 }
                 let dialect = l
@@ -71,17 +71,17 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
                 if l.puzzle.goal_object().is_some()
                     && let Some(reason) = prove_unsolvable(&Task::new(l.puzzle.clone()))
                 {
-                    eprintln!("warning: {}: cannot be solved: {reason}", f.display());
+                    err!("warning: {}: cannot be solved: {reason}", f.display());
                 }
             }
             Err(e) => {
                 bad += 1;
-                eprintln!("{e}");
+                err!("{e}");
             }
         }
     }
     if bad > 0 {
-        eprintln!("{bad} of {} files are not valid puzzles", args.files.len());
+        err!("{bad} of {} files are not valid puzzles", args.files.len());
         Ok(super::EXIT_BAD_INPUT)
     } else {
         Ok(0)

@@ -67,11 +67,11 @@ pub fn import(args: ImportArgs) -> anyhow::Result<u8> {
     let loaded = args.load.load(&args.file)?;
     if args.verbose {
         for n in &loaded.notes {
-            eprintln!("note: {n}");
+            err!("note: {n}");
         }
     }
     if let Some(r) = &loaded.rai {
-        eprintln!("{}: read as {}", args.file.display(), r.read_as);
+        err!("{}: read as {}", args.file.display(), r.read_as);
     }
     if args.json {
         let r = loaded.rai.as_ref();
@@ -93,7 +93,7 @@ pub fn import(args: ImportArgs) -> anyhow::Result<u8> {
     match args.output {
         Some(out) => {
             puzzle::save_toml(&loaded.puzzle, &out)?;
-            eprintln!("wrote {}", out.display());
+            err!("wrote {}", out.display());
         }
         None => out_inline!(
             "{}",
@@ -106,6 +106,6 @@ pub fn import(args: ImportArgs) -> anyhow::Result<u8> {
 pub fn export(args: ExportArgs) -> anyhow::Result<u8> {
     let loaded = args.load.load(&args.file)?;
     puzzle::save_g(&loaded.puzzle, &args.output, args.dialect)?;
-    eprintln!("wrote {}", args.output.display());
+    err!("wrote {}", args.output.display());
     Ok(0)
 }

@@ -19,7 +19,7 @@ pub fn flag() -> Arc<AtomicBool> {
             if g.swap(true, Ordering::Relaxed) {
                 std::process::exit(i32::from(EXIT_INTERRUPTED));
             }
-            eprintln!("stopping (Ctrl-C again to quit now)");
+            err!("stopping (Ctrl-C again to quit now)");
         });
         f
     })

@@ -19,6 +19,15 @@ macro_rules! out_inline {
     }};
 }
 
+/// `eprintln!` to standard error that ignores write errors, for the same reason as `out!`: a
+/// closed or gone standard error (`2>&-`, or `2>&1 | head`) must not turn a run into a panic.
+macro_rules! err {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($t)*);
+    }};
+}
+
 mod bench;
 mod check;
 mod convert;
@@ -88,7 +97,7 @@ pub fn run() -> ExitCode {
     match result {
         Ok(code) => ExitCode::from(code),
         Err(e) => {
-            eprintln!("error: {e:#}");
+            err!("error: {e:#}");
             ExitCode::from(EXIT_BAD_INPUT)
         }
     }
@@ -97,6 +106,6 @@ pub fn run() -> ExitCode {
 /// Prints a file's load warnings to stderr.
 pub fn print_warnings(warnings: &[String]) {
     for w in warnings {
-        eprintln!("warning: {w}");
+        err!("warning: {w}");
     }
 }

@@ -57,7 +57,7 @@ pub fn event(_rec: &mut Rec, _e: &SearchEvent, _nodes: &[Node]) -> anyhow::Resul
 pub fn finish(rec: &mut Rec, nodes: &[Node], status: &Status) -> anyhow::Result<()> {
     if let Some((r, p)) = rec {
         r.finish(nodes, status)?;
-        eprintln!("wrote {}", p.display());
+        err!("wrote {}", p.display());
     }
     Ok(())
 }

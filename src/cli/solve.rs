@@ -149,7 +149,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     search.set_stop(Stop::at(Some(deadline)).with_cancel(interrupted.clone()));
     search.run_observed(|e, nodes| {
         if args.verbose {
-            eprintln!(
+            err!(
                 "[{:8.3} s] {}",
                 t0.elapsed().as_secs_f64(),
                 e.describe(&names)
@@ -182,7 +182,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
         let mut failed = None;
         imp.run(Some(budget), args.improve_rounds, stop, |e| {
             if args.verbose {
-                eprintln!(
+                err!(
                     "[{:8.3} s] {}",
                     t0.elapsed().as_secs_f64(),
                     e.describe(&names)
@@ -203,7 +203,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
     }
     super::recording::finish(&mut recorder, search.nodes(), &status)?;
     if interrupted.load(std::sync::atomic::Ordering::Relaxed) && status == Status::Running {
-        eprintln!("interrupted");
+        err!("interrupted");
         return Ok(super::interrupt::EXIT_INTERRUPTED);
     }
     let secs = search_secs;
@@ -258,7 +258,7 @@ pub fn run(args: Args) -> anyhow::Result<u8> {
             }
             if let Some(out) = &args.plan_out {
                 plan.save(out)?;
-                eprintln!("wrote {}", out.display());
+                err!("wrote {}", out.display());
             }
             Ok(0)
         }
