@@ -100,11 +100,14 @@ fn apply(text: &str, edits: &[Edit]) -> String {
 /// as a quaternion: the yaw read back is `atan2` of its cosine and sine, exact only to rounding.
 const QUATERNION_YAW: f64 = 1e-12;
 
-/// `back` with every angle that is within [`QUATERNION_YAW`] of `p`'s replaced by `p`'s, so that
-/// only a real difference remains for the comparison.
+/// `back` with every angle that is within [`QUATERNION_YAW`] of `p`'s, up to whole turns,
+/// replaced by `p`'s, so that only a real difference remains for the comparison: a quaternion
+/// keeps no whole turns, so a yaw of -10.07 rad comes back as the same pose at 2.50 rad.
 fn yaws_as_in(mut back: Puzzle, p: &Puzzle) -> Puzzle {
     let snap = |b: &mut f64, a: f64| {
-        if (*b - a).abs() <= QUATERNION_YAW {
+        let turn = std::f64::consts::TAU;
+        let d = *b - a;
+        if (d - turn * (d / turn).round()).abs() <= QUATERNION_YAW {
             *b = a;
         }
     };
@@ -175,4 +178,32 @@ proptest! {
             Err(e) => prop_assert!(e.to_string().starts_with("mutated.toml"), "{}", e),
         }
     }
+}
+
+/// A yaw whole turns away from (-pi, pi] (a mutated file found one: -10.07 rad) is a pose the
+/// .g file keeps as its quaternion: it comes back as the same wall, at the angle within one
+/// turn, and the round trips accept it.
+#[test]
+fn a_yaw_of_whole_turns_more_comes_back_from_g_as_the_same_pose() {
+    let mut p = puzzle::load(&common::own("walled-goal-rotated"))
+        .expect("loads")
+        .puzzle;
+    p.walls[2].shape.angle -= 2.0 * std::f64::consts::TAU;
+    accepted_is_sound(&p);
+    let g = rai::to_g_string(&p, rai::Dialect::Robotic);
+    let back = rai::import_str(&g, Path::new("again.g"))
+        .expect("re-imports")
+        .puzzle;
+    let turned = back.walls[2].shape.angle;
+    assert!(turned.abs() <= std::f64::consts::PI + 1e-12, "{turned}");
+    let (before, after) = (p.walls[2].shape.angle, turned);
+    assert!(
+        (before.cos() - after.cos()).abs() < 1e-9,
+        "{before} {after}"
+    );
+    assert!(
+        (before.sin() - after.sin()).abs() < 1e-9,
+        "{before} {after}"
+    );
+    assert_eq!(back.walls[2].shape.center, p.walls[2].shape.center);
 }
