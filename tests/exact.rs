@@ -229,7 +229,7 @@ fn queries_on_one_space_share_its_roadmap_and_answer_as_fresh_ones() {
 
 /// A [`motion::Spaces`] keeps one space per mover and configuration; a query asked again on a
 /// space gets the answer a fresh space gives, with the settings it was asked with; a query the
-/// stop cut short is not kept.
+/// stop cut short is not kept; a carry's space does not depend on where its object stood.
 #[test]
 fn spaces_keep_a_space_per_configuration_and_its_answers_match_fresh_ones() {
     let mut p = arena(vec![wall("box", Vec2::ZERO, [0.6, 0.6], 0.3)]);
@@ -254,6 +254,8 @@ fn spaces_keep_a_space_per_configuration_and_its_answers_match_fresh_ones() {
     let c = spaces.of(&w, &os, carry(0.3));
     assert!(std::rc::Rc::ptr_eq(&c, &spaces.of(&w, &os, carry(0.3))));
     assert!(!std::rc::Rc::ptr_eq(&c, &spaces.of(&w, &os, carry(0.31))));
+    // The carried object is no obstacle of its own carry: wherever it stood, one space.
+    assert!(std::rc::Rc::ptr_eq(&c, &spaces.of(&w, &moved, carry(0.3))));
 
     let (s, g) = (Vec2::new(-1.5, 0.1), Vec2::new(1.5, 0.0));
     let mut rng = ChaCha8Rng::seed_from_u64(0);

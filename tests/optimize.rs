@@ -549,3 +549,44 @@ fn a_carry_cut_short_saves_the_walk_round_the_ring() {
     }
     assert!(cut >= 3, "{cut} of 4 seeds cut the walk round the ring");
 }
+
+#[test]
+fn the_length_bound_of_a_skeleton_never_exceeds_a_realisation_of_it() {
+    use subgoal::optimize::skeleton::{from_plan, length_bound, length_of};
+    // The optimizer realises no candidate whose bound cannot beat the best plan: the bound
+    // must hold for every realisation, from any carry on.
+    for (name, seed) in [
+        ("free-cube", 1),
+        ("four-blocks", 2),
+        ("z-corridor", 3),
+        ("three-rows-open", 4),
+    ] {
+        let puzzle = load(name);
+        let task = Task::new(puzzle.clone());
+        let (_, raw) = solved(&puzzle, seed);
+        let r = from_plan(&task, &task.start(), &raw).expect("reads back");
+        let skeleton = r.skeleton();
+        assert!(!skeleton.is_empty(), "{name}");
+        for k in 0..skeleton.len() {
+            let rest = subgoal::optimize::skeleton::Realised {
+                steps: r.steps[k..].to_vec(),
+                states: r.states[k..].to_vec(),
+            };
+            let bound = length_bound(&task, &r.states[k], &skeleton[k..]);
+            let length = length_of(&rest);
+            assert!(
+                bound <= length + 1e-9,
+                "{name} from carry {k}: {bound} > {length}"
+            );
+            assert!(bound > 0.0, "{name} from carry {k}");
+        }
+        assert!((length_of(&r) - raw.length()).abs() < 1e-9, "{name}");
+    }
+    // In the open, one carry's walk and carry are nearly straight: the bound is close.
+    let puzzle = load("free-cube");
+    let task = Task::new(puzzle.clone());
+    let (_, raw) = solved(&puzzle, 1);
+    let r = from_plan(&task, &task.start(), &raw).expect("reads back");
+    let bound = length_bound(&task, &task.start(), &r.skeleton());
+    assert!(bound >= 0.5 * raw.length(), "{bound} vs {}", raw.length());
+}

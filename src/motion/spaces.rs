@@ -24,7 +24,8 @@ const MOST_SPACES: usize = 256;
 /// Invariant: every call of [`Spaces::of`] on one value passes the same world.
 #[derive(Debug, Default)]
 pub struct Spaces {
-    /// By the bits of the object positions and of the mover (carried object and offset).
+    /// By the bits of the object positions (the carried object's left out) and of the mover
+    /// (carried object and offset).
     kept: RefCell<FxHashMap<Vec<u64>, Rc<Space>>>,
 }
 
@@ -37,9 +38,16 @@ impl Spaces {
     /// The space of `mover` in `world` with the objects at `objects` ([`Space::of`]), the one
     /// kept when it was asked for before.
     pub fn of(&self, world: &World, objects: &[Vec2], mover: Mover) -> Rc<Space> {
+        // The carried object is no obstacle of its own carry: where it stood does not change
+        // the space, so it is left out of the key (every carry with one grasp shares a space).
+        let carried = mover.carried();
         let mut key: Vec<u64> = objects
             .iter()
-            .flat_map(|p| [p.x.to_bits(), p.y.to_bits()])
+            .enumerate()
+            .flat_map(|(i, p)| match carried == Some(i) {
+                true => [u64::MAX, u64::MAX],
+                false => [p.x.to_bits(), p.y.to_bits()],
+            })
             .collect();
         match mover {
             Mover::Free => key.push(0),

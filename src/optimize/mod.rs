@@ -134,6 +134,8 @@ pub const OPTIMIZE_EXPANSIONS: usize = 20_000;
 
 /// Lengths closer than this (meters) count as equal.
 const LENGTH_EPS: f64 = 1e-6;
+/// Room (meters) left to a length bound for the rounding of the sums it is compared with.
+const BOUND_SLACK: f64 = 1e-9;
 
 impl Quality {
     /// The quality of `plan`.
@@ -209,6 +211,9 @@ impl Optimizer<'_> {
     /// Realises `steps` after `prefix` (a realisation from the start) and offers the result;
     /// returns whether it was taken.
     fn try_after_from(&mut self, prefix: Realised, steps: &[skeleton::Step]) -> bool {
+        if !self.may_improve(&prefix, steps) {
+            return false;
+        }
         let candidate = skeleton::realise(
             self.task,
             &self.spaces,
@@ -248,6 +253,22 @@ impl Optimizer<'_> {
         prefix.steps.extend([first.0, second.0]);
         prefix.states.extend([first.1, second.1]);
         self.try_after_from(prefix, rest)
+    }
+
+    /// Whether `steps` realised after `prefix` could be taken at all: with no more carries than
+    /// the best plan, and, with as many, a lower bound on its length
+    /// ([`skeleton::length_bound`]) below the best plan's. A candidate that cannot is not
+    /// realised: its motion queries would be spent on a plan [`Self::offer`] refuses.
+    fn may_improve(&self, prefix: &Realised, steps: &[skeleton::Step]) -> bool {
+        let carries = prefix.steps.len() + steps.len();
+        if carries != self.quality.carries {
+            return carries < self.quality.carries;
+        }
+        let Some(from) = prefix.states.last() else {
+            return true;
+        };
+        let bound = skeleton::length_of(prefix) + skeleton::length_bound(self.task, from, steps);
+        bound < self.quality.length - LENGTH_EPS + BOUND_SLACK
     }
 
     /// Validates a candidate and takes it if it is better; returns whether it was taken.

@@ -120,6 +120,45 @@ fn join(to: &mut Vec<Vec2>, path: &[[f64; 2]]) {
     }
 }
 
+/// A lower bound, meters, on the agent's path of `steps` realised from `state`, from straight
+/// lines alone: each carry moves its object at least from where it stands to its place (for a
+/// region, to the region's circumcircle), and each walk brings the agent at least to within the
+/// object's reach ([`crate::geometry::World::reach`]) of it, from within the last carried
+/// object's reach of where that was put (where the agent stands after a carry, whatever the
+/// grasp). Positions known only to lie in a disk are kept as (center, radius).
+pub fn length_bound(task: &Task, state: &State, steps: &[Step]) -> f64 {
+    let world = task.world();
+    let mut objects: Vec<(Vec2, f64)> = state.objects.iter().map(|&p| (p, 0.0)).collect();
+    let mut agent = (state.agent, 0.0);
+    let mut total = 0.0;
+    for step in steps {
+        let o = step.object;
+        let reach = world.reach(o);
+        let (at, r) = objects[o];
+        total += ((at - agent.0).length() - agent.1 - r - reach).max(0.0);
+        let to = match step.place {
+            Place::At(z) => (z, 0.0),
+            Place::InRegion(g) => (Vec2::from(g.center), Vec2::from(g.size).length() / 2.0),
+            Place::Anywhere([x0, x1, y0, y1]) => (
+                Vec2::new((x0 + x1) / 2.0, (y0 + y1) / 2.0),
+                Vec2::new(x1 - x0, y1 - y0).length() / 2.0,
+            ),
+        };
+        total += ((to.0 - at).length() - to.1 - r).max(0.0);
+        objects[o] = to;
+        agent = (to.0, to.1 + reach);
+    }
+    total
+}
+
+/// The agent's path length of `r`'s carries and the walks to them, meters.
+pub fn length_of(r: &Realised) -> f64 {
+    r.steps
+        .iter()
+        .map(|s| motion::length(&s.approach) + motion::length(&s.carry))
+        .sum()
+}
+
 /// Realises `steps` after `from` (whose last configuration they start from), appending to it;
 /// `None` when some step cannot be realised.
 #[allow(clippy::too_many_arguments)]
