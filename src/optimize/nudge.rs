@@ -16,10 +16,8 @@
 use super::Optimizer;
 use super::free_places::{approach, by_pick, carry, pick_place, square};
 use super::passes::next_carries;
-use super::relocate::{
-    MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local, next_bound, walked,
-};
-use super::skeleton::Step;
+use super::relocate::{MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local, next_bound};
+use super::skeleton::{Step, walked};
 use crate::geometry::Vec2;
 use crate::keyframes::Place;
 use crate::subproblem::PickPlace;

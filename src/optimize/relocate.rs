@@ -12,7 +12,7 @@
 use super::Optimizer;
 use super::free_places::square;
 use super::passes::{shortest_carries, try_then};
-use super::skeleton::Realised;
+use super::skeleton::{Realised, walked};
 use crate::geometry::{Vec2, World};
 use crate::keyframes::Place;
 use crate::motion::length;
@@ -66,11 +66,6 @@ fn tiles(centers: &[Vec2], reach: f64) -> Vec<GoalRegion> {
 /// `k + 1`, meters: what relocating carry `k` changes before the rest is realised again.
 pub(super) fn local(r: &Realised, k: usize) -> f64 {
     r.steps[k..=k + 1].iter().map(walked).sum()
-}
-
-/// The length of a carry's walk and of the carry itself, meters.
-pub(super) fn walked(s: &PickPlace) -> f64 {
-    length(&s.approach) + length(&s.carry)
 }
 
 /// A lower bound, meters, on the walk to and the carry of `object` from `state` to `place`:

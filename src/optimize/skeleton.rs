@@ -151,12 +151,14 @@ pub fn length_bound(task: &Task, state: &State, steps: &[Step]) -> f64 {
     total
 }
 
+/// The length of a carry's walk and of the carry itself, meters.
+pub fn walked(s: &PickPlace) -> f64 {
+    motion::length(&s.approach) + motion::length(&s.carry)
+}
+
 /// The agent's path length of `r`'s carries and the walks to them, meters.
 pub fn length_of(r: &Realised) -> f64 {
-    r.steps
-        .iter()
-        .map(|s| motion::length(&s.approach) + motion::length(&s.carry))
-        .sum()
+    r.steps.iter().map(walked).sum()
 }
 
 /// Realises `steps` after `from` (whose last configuration they start from), appending to it;
