@@ -44,9 +44,12 @@ impl Spaces {
         let mut key: Vec<u64> = objects
             .iter()
             .enumerate()
-            .flat_map(|(i, p)| match carried == Some(i) {
-                true => [u64::MAX, u64::MAX],
-                false => [p.x.to_bits(), p.y.to_bits()],
+            .flat_map(|(i, p)| {
+                if carried == Some(i) {
+                    [u64::MAX; 2]
+                } else {
+                    [p.x.to_bits(), p.y.to_bits()]
+                }
             })
             .collect();
         match mover {

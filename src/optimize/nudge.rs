@@ -16,8 +16,8 @@
 use super::Optimizer;
 use super::free_places::{approach, by_pick, carry, pick_place, square};
 use super::passes::next_carries;
-use super::relocate::{MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local, next_bound};
-use super::skeleton::{Step, walked};
+use super::relocate::{MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local};
+use super::skeleton::{Step, length_bound, walked};
 use crate::geometry::Vec2;
 use crate::keyframes::Place;
 use crate::subproblem::PickPlace;
@@ -90,7 +90,7 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
         };
         // Where the detour is this carry's walk, the nudge and the merged carry must save
         // it between them; a later detour is judged on the whole plan, by the offer.
-        let bound = walked(&pp) + next_bound(world, &after, o, merged.place);
+        let bound = walked(&pp) + length_bound(opt.task, &after, &[merged]);
         if here && bound >= enough {
             continue;
         }

@@ -12,8 +12,8 @@
 use super::Optimizer;
 use super::free_places::square;
 use super::passes::{shortest_carries, try_then};
-use super::skeleton::{Realised, walked};
-use crate::geometry::{Vec2, World};
+use super::skeleton::{Realised, length_bound, walked};
+use crate::geometry::Vec2;
 use crate::keyframes::Place;
 use crate::motion::length;
 use crate::puzzle::GoalRegion;
@@ -66,22 +66,6 @@ fn tiles(centers: &[Vec2], reach: f64) -> Vec<GoalRegion> {
 /// `k + 1`, meters: what relocating carry `k` changes before the rest is realised again.
 pub(super) fn local(r: &Realised, k: usize) -> f64 {
     r.steps[k..=k + 1].iter().map(walked).sum()
-}
-
-/// A lower bound, meters, on the walk to and the carry of `object` from `state` to `place`:
-/// the agent must come within the object's reach, and the object must get to the place.
-pub(super) fn next_bound(world: &World, state: &State, object: usize, place: Place) -> f64 {
-    let at = state.objects[object];
-    let reach = world.reach(object);
-    let walk = ((state.agent - at).length() - reach).max(0.0);
-    let carry = match place {
-        Place::At(z) => (z - at).length(),
-        Place::InRegion(g) => {
-            ((Vec2::from(g.center) - at).length() - Vec2::from(g.size).length() / 2.0).max(0.0)
-        }
-        Place::Anywhere(_) => 0.0,
-    };
-    walk + carry
 }
 
 /// A hash of the positions in `states` (agent and objects, by their bits).
@@ -145,7 +129,7 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
         let found = shortest_carries(opt, &state, o, Place::InRegion(tile));
         for (pp, after) in found {
             // Straight lines bound the next carry from below: plan it only if that can gain.
-            let bound = walked(&pp) + next_bound(opt.task.world(), &after, next.object, next.place);
+            let bound = walked(&pp) + length_bound(opt.task, &after, &[next]);
             if bound >= current - MIN_GAIN * reach {
                 continue;
             }
