@@ -260,15 +260,32 @@ impl Optimizer<'_> {
     /// ([`skeleton::length_bound`]) below the best plan's. A candidate that cannot is not
     /// realised: its motion queries would be spent on a plan [`Self::offer`] refuses.
     fn may_improve(&self, prefix: &Realised, steps: &[skeleton::Step]) -> bool {
-        let carries = prefix.steps.len() + steps.len();
-        if carries != self.quality.carries {
-            return carries < self.quality.carries;
-        }
         let Some(from) = prefix.states.last() else {
             return true;
         };
-        let bound = skeleton::length_of(prefix) + skeleton::length_bound(self.task, from, steps);
+        self.can_beat(prefix.steps.len(), skeleton::length_of(prefix), from, steps)
+    }
+
+    /// Whether a plan of `carries` carries that walked `walked` meters to reach `from`, then
+    /// `steps` from there, could be taken: [`Self::may_improve`] before any of it is planned.
+    fn can_beat(
+        &self,
+        carries: usize,
+        walked: f64,
+        from: &State,
+        steps: &[skeleton::Step],
+    ) -> bool {
+        let total = carries + steps.len();
+        if total != self.quality.carries {
+            return total < self.quality.carries;
+        }
+        let bound = walked + skeleton::length_bound(self.task, from, steps);
         bound < self.quality.length - LENGTH_EPS + BOUND_SLACK
+    }
+
+    /// The length, meters, of the best plan's first `k` carries and the walks to them.
+    fn walked_before(&self, k: usize) -> f64 {
+        self.best.steps[..k].iter().map(skeleton::walked).sum()
     }
 
     /// Validates a candidate and takes it if it is better; returns whether it was taken.

@@ -15,7 +15,7 @@
 //! candidates that save half a reach between the two carries are realised to the end.
 use super::Optimizer;
 use super::free_places::{approach, by_pick, carry, pick_place, square};
-use super::passes::next_carries;
+use super::passes::{Then, next_carries};
 use super::relocate::{MIN_GAIN, each_carry_with_next, fingerprint, is_detour, local};
 use super::skeleton::{Step, length_bound, walked};
 use crate::geometry::Vec2;
@@ -95,6 +95,11 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
             continue;
         }
         let gains = |second: &PickPlace| !here || walked(&pp) + walked(second) < enough;
+        let then = Then {
+            carries: k + 1,
+            walked: opt.walked_before(k) + walked(&pp),
+            steps: &skeleton[k + 2..],
+        };
         let mut seconds = next_carries(
             opt,
             &after,
@@ -102,6 +107,7 @@ fn nudge_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
                 grasp: None,
                 ..merged
             },
+            Some(then),
         );
         seconds.retain(|s| gains(&s.0));
         let first = (pp.clone(), after.clone());

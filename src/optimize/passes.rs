@@ -339,22 +339,72 @@ pub(super) fn place(opt: &mut Optimizer<'_>) -> usize {
     accepted
 }
 
+/// What follows a carry being chosen, for a bound on the plans it can start: `carries` carries
+/// before it that walked `walked` meters, and the skeleton `steps` after it.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Then<'s> {
+    pub carries: usize,
+    pub walked: f64,
+    pub steps: &'s [Step],
+}
+
+impl<'s> Then<'s> {
+    /// What follows carry `k` of the best plan when the skeleton after it is `steps`.
+    pub(super) fn after(opt: &Optimizer<'_>, k: usize, steps: &'s [Step]) -> Self {
+        Then {
+            carries: k,
+            walked: opt.walked_before(k),
+            steps,
+        }
+    }
+}
+
+/// Carries that [`shortest_carries`] planned, and whether it passed over keyframes whose
+/// plans could not beat the best one.
+pub(super) struct Found {
+    pub carries: Vec<(crate::subproblem::PickPlace, crate::state::State)>,
+    pub passed_over: bool,
+}
+
 /// Carries of `object` from `state` to `place`, at most [`PLACE_GRASPS`] of them, by the
-/// grasps with the shortest straight-line bound (walk to the pick, carry) that plan.
+/// grasps with the shortest straight-line bound (walk to the pick, carry) that plan. With
+/// `then`, a grasp whose bound, with that of the steps after it
+/// ([`super::skeleton::length_bound`]), cannot beat the best plan is not planned (it takes one
+/// of the [`PLACE_GRASPS`] all the same).
 pub(super) fn shortest_carries(
     opt: &mut Optimizer<'_>,
     state: &crate::state::State,
     object: usize,
     place: Place,
-) -> Vec<(crate::subproblem::PickPlace, crate::state::State)> {
+    then: Option<Then<'_>>,
+) -> Found {
     let mut found = keyframes_for(opt, state, object, place);
     let agent = state.agent;
     let bound = |f: &keyframes::Keyframes| (f.pick - agent).length() + (f.place - f.pick).length();
     found.sort_by(|a, b| bound(a).total_cmp(&bound(b)));
-    let mut out = Vec::new();
+    let mut out = Found {
+        carries: Vec::new(),
+        passed_over: false,
+    };
+    let mut slots = 0;
     for f in found {
-        if out.len() == PLACE_GRASPS || opt.late() {
+        if slots == PLACE_GRASPS || opt.late() {
             break;
+        }
+        if let Some(then) = then {
+            let mut after = state.clone();
+            after.agent = f.place;
+            after.objects[object] = f.object_at;
+            if !opt.can_beat(
+                then.carries + 1,
+                then.walked + bound(&f),
+                &after,
+                then.steps,
+            ) {
+                out.passed_over = true;
+                slots += 1;
+                continue;
+            }
         }
         if let Some(done) = with_grasp(
             opt.task,
@@ -368,7 +418,8 @@ pub(super) fn shortest_carries(
             &mut opt.rng,
             &mut opt.stats,
         ) {
-            out.push(done);
+            out.carries.push(done);
+            slots += 1;
         }
     }
     out
@@ -378,31 +429,41 @@ pub(super) fn shortest_carries(
 /// end instead, when it has no carry to the place itself (see [`next_carries`]).
 pub(super) const NEXT_SQUARE: f64 = 2.0;
 
-/// Carries for skeleton step `next` from `state` (see [`shortest_carries`]); when there are
-/// none to its place and the place is a point, carries to anywhere in the square of
-/// [`NEXT_SQUARE`] reaches around it. A changed carry often leaves the object where no grasp
-/// reaches the next carry's exact place, while one a little off still serves: the steps after
-/// are realised again from wherever it ends, with any grasp where theirs no longer works.
+/// Carries for skeleton step `next` from `state` (see [`shortest_carries`], with `then`); when
+/// there are none to its place, none was passed over and the place is a point, carries to
+/// anywhere in the square of [`NEXT_SQUARE`] reaches around it. A changed carry often leaves
+/// the object where no grasp reaches the next carry's exact place, while one a little off
+/// still serves: the steps after are realised again from wherever it ends, with any grasp
+/// where theirs no longer works.
 pub(super) fn next_carries(
     opt: &mut Optimizer<'_>,
     state: &crate::state::State,
     next: Step,
+    then: Option<Then<'_>>,
 ) -> Vec<(crate::subproblem::PickPlace, crate::state::State)> {
-    let found = shortest_carries(opt, state, next.object, next.place);
+    let found = shortest_carries(opt, state, next.object, next.place, then);
     let Place::At(z) = next.place else {
-        return found;
+        return found.carries;
     };
-    if !found.is_empty() || opt.late() {
-        return found;
+    if !found.carries.is_empty() || found.passed_over || opt.late() {
+        return found.carries;
     }
     let side = NEXT_SQUARE * opt.task.world().reach(next.object);
-    shortest_carries(opt, state, next.object, Place::InRegion(square(z, side)))
+    shortest_carries(
+        opt,
+        state,
+        next.object,
+        Place::InRegion(square(z, side)),
+        then,
+    )
+    .carries
 }
 
 /// Carry `k` of the best plan replaced by `first` (a carry and the configuration it ends in),
 /// then each carry for `next` from there ([`next_carries`]) that `keep` accepts (given both
 /// carries), and `rest` realised after them: offers each in turn, and returns whether one was
-/// taken.
+/// taken. Nothing is planned for `next` where straight lines show that no plan can beat the
+/// best one.
 pub(super) fn try_then(
     opt: &mut Optimizer<'_>,
     k: usize,
@@ -411,7 +472,16 @@ pub(super) fn try_then(
     rest: &[Step],
     keep: impl Fn(&crate::subproblem::PickPlace, &crate::subproblem::PickPlace) -> bool,
 ) -> bool {
-    for second in next_carries(opt, &first.1, next) {
+    let then = Then {
+        carries: k + 1,
+        walked: opt.walked_before(k) + super::skeleton::walked(&first.0),
+        steps: rest,
+    };
+    let steps: Vec<Step> = std::iter::once(next).chain(rest.iter().copied()).collect();
+    if !opt.can_beat(then.carries, then.walked, &first.1, &steps) {
+        return false;
+    }
+    for second in next_carries(opt, &first.1, next, Some(then)) {
         if opt.late() {
             return false;
         }
@@ -444,7 +514,20 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
             continue;
         }
         tried.push(i);
-        for first in shortest_carries(opt, &state, o, Place::At(trail[i])) {
+        let then = Then::after(opt, k, &skeleton[k + 1..]);
+        let place = Place::At(trail[i]);
+        let to = Step {
+            object: o,
+            place,
+            grasp: None,
+        };
+        let steps: Vec<Step> = std::iter::once(to)
+            .chain(then.steps.iter().copied())
+            .collect();
+        if !opt.can_beat(k, then.walked, &state, &steps) {
+            continue;
+        }
+        for first in shortest_carries(opt, &state, o, place, Some(then)).carries {
             if try_then(opt, k, first, next, &skeleton[k + 2..], |_, _| true) {
                 return true;
             }
@@ -504,8 +587,12 @@ mod tests {
             place: Place::At(z),
             grasp: None,
         };
-        assert!(shortest_carries(&mut opt, &start, cube, Place::At(z)).is_empty());
-        let found = next_carries(&mut opt, &start, step);
+        assert!(
+            shortest_carries(&mut opt, &start, cube, Place::At(z), None)
+                .carries
+                .is_empty()
+        );
+        let found = next_carries(&mut opt, &start, step, None);
         assert!(!found.is_empty());
         let world = task.world();
         let side = NEXT_SQUARE * world.reach(cube);
@@ -529,6 +616,7 @@ mod tests {
                 place: Place::At(reachable),
                 ..step
             },
+            None,
         );
         assert!(!exact.is_empty());
         assert!(
