@@ -128,9 +128,7 @@ impl Solver<'_> {
         goal_fits
             && skeleton.iter().all(|&o| {
                 let here = Place::At(state.objects[o]);
-                !keyframes::keyframes(world, state, o, here, 4, stop, rng)
-                    .0
-                    .is_empty()
+                keyframes::first_keyframes(world, state, o, here, 4, stop, rng).is_some()
             })
     }
 
@@ -144,16 +142,9 @@ impl Solver<'_> {
     ) -> bool {
         let mut s = state.clone();
         for (i, &o) in skeleton.iter().enumerate() {
-            let (k, _) = keyframes::keyframes(
-                self.task.world(),
-                &s,
-                o,
-                self.place_for(i, skeleton.len()),
-                6,
-                stop,
-                rng,
-            );
-            let Some(k) = k.first() else { return false };
+            let place = self.place_for(i, skeleton.len());
+            let first = keyframes::first_keyframes(self.task.world(), &s, o, place, 6, stop, rng);
+            let Some(k) = first else { return false };
             s = s.with_moved(o, k.object_at, k.place);
         }
         true

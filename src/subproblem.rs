@@ -141,14 +141,14 @@ pub fn sub_solve(
 /// [`sub_solve`] with the spaces of `task`'s world kept by the caller: several subproblems from
 /// one configuration share the free agent's space, and those of one grasp its carry space.
 #[allow(clippy::too_many_arguments)]
-pub fn sub_solve_in(
+pub fn sub_solve_in<R: Rng>(
     task: &Task,
     spaces: &Spaces,
     state: &State,
     g: Subgoal,
     cfg: &SubSolveConfig,
     stop: &Stop,
-    rng: &mut impl Rng,
+    rng: &mut R,
     stats: &mut SubStats,
 ) -> Result<(PickPlace, State), SubFailure> {
     let world = task.world();
@@ -162,8 +162,42 @@ pub fn sub_solve_in(
     {
         return Err(SubFailure::PlaceBlocked);
     }
-    let attempts = cfg.keyframe_attempts;
-    let (mut found, ks) = keyframes::keyframes(world, state, object, place, attempts, stop, rng);
+    // The walk to each grasp and its carry, the one that has failed more often first (see
+    // `SubStats::carry_first`); the failure reported is the furthest stage any grasp reached.
+    let order = if stats.carry_first() {
+        [Part::Carry, Part::Walk]
+    } else {
+        [Part::Walk, Part::Carry]
+    };
+    // Distinct grasps only (many initialisations converge to the same one), at most
+    // `max_grasps`, each planned as soon as the keyframe program finds it: the initialisations
+    // after the first grasp that plans are never solved. The grasps are tried in the order the
+    // program finds them, after the given one.
+    let mut distinct: Vec<keyframes::Keyframes> = Vec::new();
+    let mut furthest = 0;
+    let mut outcome = None;
+    let mut try_grasp = |k: keyframes::Keyframes, rng: &mut R, stats: &mut SubStats| -> bool {
+        if distinct.len() == cfg.max_grasps {
+            return true;
+        }
+        let new = distinct.iter().all(|d| {
+            (d.grasp.offset - k.grasp.offset).length() > 0.01
+                || (d.object_at - k.object_at).length() > 0.01
+        });
+        if !new {
+            return false;
+        }
+        distinct.push(k);
+        match plan_grasp(
+            task, spaces, state, object, &k, order, cfg, stop, rng, stats,
+        ) {
+            Ok(done) => outcome = Some(Ok(done)),
+            Err(None) => outcome = Some(Err(SubFailure::Stopped)),
+            Err(Some(planned)) => furthest = furthest.max(planned),
+        }
+        outcome.is_some() || distinct.len() == cfg.max_grasps
+    };
+    let mut done = false;
     if let Some(offset) = grasp {
         let c = state.objects[object];
         let z0 = match place {
@@ -171,20 +205,20 @@ pub fn sub_solve_in(
             _ => c,
         };
         if let Some(k) = keyframes::keyframes_from(world, state, object, place, c - offset, z0) {
-            found.insert(0, k);
+            done = try_grasp(k, rng, stats);
         }
     }
-    stats.keyframes.attempts += ks.attempts;
-    stats.keyframes.feasible += ks.feasible;
-    // Distinct grasps only: many initialisations converge to the same one.
-    let mut distinct: Vec<keyframes::Keyframes> = Vec::new();
-    for k in found {
-        if distinct.iter().all(|d| {
-            (d.grasp.offset - k.grasp.offset).length() > 0.01
-                || (d.object_at - k.object_at).length() > 0.01
-        }) {
-            distinct.push(k);
-        }
+    if !done {
+        let attempts = cfg.keyframe_attempts;
+        let counts = &mut *stats;
+        let ks = keyframes::keyframes_each(world, state, object, place, attempts, stop, rng, {
+            move |k, rng| try_grasp(k, rng, counts)
+        });
+        stats.keyframes.attempts += ks.attempts;
+        stats.keyframes.feasible += ks.feasible;
+    }
+    if let Some(result) = outcome {
+        return result;
     }
     if stop.stopped() {
         return Err(SubFailure::Stopped);
@@ -192,69 +226,70 @@ pub fn sub_solve_in(
     if distinct.is_empty() {
         return Err(SubFailure::NoFeasibleKeyframe);
     }
-    // The walk to each grasp and its carry, the one that has failed more often first (see
-    // `SubStats::carry_first`); the failure reported is the furthest stage any grasp reached.
-    let (walk, carry) = (0, 1);
-    let order = if stats.carry_first() {
-        [carry, walk]
-    } else {
-        [walk, carry]
-    };
-    let mut furthest = 0;
-    for k in distinct.into_iter().take(cfg.max_grasps) {
-        let mut paths = [Vec::new(), Vec::new()];
-        let mut planned = 0;
-        for part in order {
-            let (space, mover, from, to) = if part == walk {
-                let free = spaces.of(world, &state.objects, Mover::Free);
-                (free, Mover::Free, state.agent, k.pick)
-            } else {
-                let mover = Mover::Carry(k.grasp);
-                (
-                    spaces.of(world, &state.objects, mover),
-                    mover,
-                    k.pick,
-                    k.place,
-                )
-            };
-            stats.motion_queries += 1;
-            let found = motion::plan_in(&space, mover, from, to, &cfg.motion, stop, rng);
-            if found != Err(MotionFailure::Stopped) {
-                let tally = if part == walk {
-                    &mut stats.walks
-                } else {
-                    &mut stats.carries
-                };
-                tally.count(found.is_ok());
-            }
-            match found {
-                Ok(p) => paths[part] = p,
-                Err(MotionFailure::Stopped) => return Err(SubFailure::Stopped),
-                Err(_) => break,
-            }
-            planned += 1;
-        }
-        furthest = furthest.max(planned);
-        if planned == 2 {
-            let [approach, carry] = paths;
-            let next = state.with_moved(object, k.object_at, k.place);
-            return Ok((
-                PickPlace {
-                    grasp: k.grasp,
-                    approach,
-                    carry,
-                },
-                next,
-            ));
-        }
-    }
     // Nothing planned: the first part failed for every grasp; else the second for some.
     let failed = if furthest == 0 { order[0] } else { order[1] };
-    Err(if failed == walk {
-        SubFailure::NoPathToGrasp
-    } else {
-        SubFailure::NoCarryPath
+    Err(match failed {
+        Part::Walk => SubFailure::NoPathToGrasp,
+        Part::Carry => SubFailure::NoCarryPath,
     })
+}
+
+/// The two paths of a grasp: the walk to it and the carry from it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Part {
+    Walk,
+    Carry,
+}
+
+/// Plans grasp `k`'s walk from `state` and its carry, in `order`: the pick-place and the
+/// configuration it ends in, or how many of the two parts planned before one failed (`None`
+/// once `stop` fires).
+#[allow(clippy::too_many_arguments)]
+fn plan_grasp(
+    task: &Task,
+    spaces: &Spaces,
+    state: &State,
+    object: usize,
+    k: &keyframes::Keyframes,
+    order: [Part; 2],
+    cfg: &SubSolveConfig,
+    stop: &Stop,
+    rng: &mut impl Rng,
+    stats: &mut SubStats,
+) -> Result<(PickPlace, State), Option<usize>> {
+    let world = task.world();
+    let (mut approach, mut carry) = (Vec::new(), Vec::new());
+    for (planned, part) in order.into_iter().enumerate() {
+        let (mover, from, to) = match part {
+            Part::Walk => (Mover::Free, state.agent, k.pick),
+            Part::Carry => (Mover::Carry(k.grasp), k.pick, k.place),
+        };
+        let space = spaces.of(world, &state.objects, mover);
+        stats.motion_queries += 1;
+        let found = motion::plan_in(&space, mover, from, to, &cfg.motion, stop, rng);
+        if found != Err(MotionFailure::Stopped) {
+            let tally = match part {
+                Part::Walk => &mut stats.walks,
+                Part::Carry => &mut stats.carries,
+            };
+            tally.count(found.is_ok());
+        }
+        match found {
+            Ok(p) if part == Part::Walk => approach = p,
+            Ok(p) => carry = p,
+            Err(MotionFailure::Stopped) => return Err(None),
+            Err(_) => return Err(Some(planned)),
+        }
+    }
+    let next = state.with_moved(object, k.object_at, k.place);
+    Ok((
+        PickPlace {
+            grasp: k.grasp,
+            approach,
+            carry,
+        },
+        next,
+    ))
 }
 
 /// The plan of a sequence of pick-places (each approach is a move, each carry a carry).

@@ -203,3 +203,152 @@ fn walk_first_and_carry_first_give_the_same_pick_places() {
     }
     assert!(solved > 0 && failed > 0, "{solved} solved, {failed} failed");
 }
+
+#[test]
+fn a_subproblem_takes_the_first_grasp_that_plans_and_solves_no_initialisation_after_it() {
+    use subgoal::geometry::{Mover, Vec2};
+    use subgoal::keyframes::{Keyframes, keyframes};
+    use subgoal::motion;
+
+    let p = puzzle::load(&common::own("three-rows-open"))
+        .expect("loads")
+        .puzzle;
+    let w = Task::new(p.clone());
+    let world = w.world();
+    let x0 = State::start(&p);
+    let cfg = SubSolveConfig::default();
+    let stop = subgoal::stop::Stop::never();
+    let (mut solved, mut early) = (0, 0);
+    for o in 0..p.objects.len() {
+        let c = x0.objects[o];
+        let places = [
+            Place::InRegion(p.goal),
+            Place::At(c + Vec2::new(0.3, 0.0)),
+            Place::At(c + Vec2::new(0.0, -0.4)),
+            Place::At(c + Vec2::new(-0.6, 0.2)),
+        ];
+        for place in places {
+            for seed in 0..3 {
+                // Every keyframe the program finds from this seed, distinct, as many as are tried.
+                let before = &mut ChaCha8Rng::seed_from_u64(seed);
+                let (all, counts) =
+                    keyframes(world, &x0, o, place, cfg.keyframe_attempts, &stop, before);
+                let mut distinct: Vec<Keyframes> = Vec::new();
+                for k in all {
+                    if distinct.iter().all(|d| {
+                        (d.grasp.offset - k.grasp.offset).length() > 0.01
+                            || (d.object_at - k.object_at).length() > 0.01
+                    }) {
+                        distinct.push(k);
+                    }
+                }
+                distinct.truncate(cfg.max_grasps);
+                let plans = |k: &Keyframes| {
+                    let rng = &mut ChaCha8Rng::seed_from_u64(0);
+                    let m = &cfg.motion;
+                    let walk = motion::plan(
+                        world,
+                        &x0.objects,
+                        Mover::Free,
+                        x0.agent,
+                        k.pick,
+                        m,
+                        &stop,
+                        rng,
+                    );
+                    let carry = motion::plan(
+                        world,
+                        &x0.objects,
+                        Mover::Carry(k.grasp),
+                        k.pick,
+                        k.place,
+                        m,
+                        &stop,
+                        rng,
+                    );
+                    walk.is_ok() && carry.is_ok()
+                };
+                let expected = distinct.iter().position(plans);
+                let g = Subgoal {
+                    object: o,
+                    place,
+                    grasp: None,
+                };
+                let mut stats = SubStats::default();
+                let rng = &mut ChaCha8Rng::seed_from_u64(seed);
+                match (
+                    expected,
+                    sub_solve(&w, &x0, g, &cfg, &stop, rng, &mut stats),
+                ) {
+                    (Some(i), Ok((pp, after))) => {
+                        assert_eq!(
+                            pp.grasp, distinct[i].grasp,
+                            "object {o}, {place:?}, seed {seed}"
+                        );
+                        assert_eq!(after.objects[o], distinct[i].object_at);
+                        solved += 1;
+                        assert!(stats.keyframes.attempts <= counts.attempts);
+                        if stats.keyframes.attempts < counts.attempts {
+                            early += 1;
+                        }
+                    }
+                    // A place the object cannot stand at is refused before any keyframe.
+                    (None, Err(SubFailure::PlaceBlocked)) => continue,
+                    (None, Err(e)) => assert_ne!(e, SubFailure::Stopped),
+                    (expected, got) => panic!(
+                        "object {o}, {place:?}, seed {seed}: expected grasp {expected:?}, got {got:?}"
+                    ),
+                }
+                // The initialisations skipped were drawn all the same: the search goes on with
+                // the RNG where solving them all would have left it.
+                use rand::RngCore;
+                assert_eq!(
+                    rng.next_u64(),
+                    before.next_u64(),
+                    "object {o}, {place:?}, seed {seed}"
+                );
+            }
+        }
+    }
+    assert!(solved > 0, "some subproblems are solved");
+    assert!(
+        early > 0,
+        "a solved subproblem stops before the last initialisation"
+    );
+}
+
+#[test]
+fn the_first_keyframes_are_the_first_of_the_full_search_and_leave_the_rng_where_it_does() {
+    use rand::RngCore;
+    use subgoal::geometry::Vec2;
+    use subgoal::keyframes::{first_keyframes, keyframes};
+
+    let p = puzzle::load(&common::own("three-rows-open"))
+        .expect("loads")
+        .puzzle;
+    let w = Task::new(p.clone());
+    let x0 = State::start(&p);
+    let stop = subgoal::stop::Stop::never();
+    let mut found = 0;
+    for o in 0..p.objects.len() {
+        let c = x0.objects[o];
+        for place in [
+            Place::InRegion(p.goal),
+            Place::At(c),
+            Place::At(c + Vec2::new(0.0, -0.4)),
+        ] {
+            for seed in 0..3 {
+                let (a, b) = (
+                    &mut ChaCha8Rng::seed_from_u64(seed),
+                    &mut ChaCha8Rng::seed_from_u64(seed),
+                );
+                let (all, _) = keyframes(w.world(), &x0, o, place, 6, &stop, a);
+                let first = first_keyframes(w.world(), &x0, o, place, 6, &stop, b);
+                assert_eq!(first, all.first().copied(), "object {o}, {place:?}");
+                assert_eq!(a.next_u64(), b.next_u64(), "object {o}, {place:?}");
+                found += usize::from(first.is_some());
+            }
+        }
+    }
+    assert!(found > 0);
+}

@@ -362,6 +362,50 @@ pub fn keyframes(
     stop: &Stop,
     rng: &mut impl Rng,
 ) -> (Vec<Keyframes>, KeyframeStats) {
+    let mut out = Vec::new();
+    let stats = keyframes_each(world, state, object, place, attempts, stop, rng, |k, _| {
+        out.push(k);
+        false
+    });
+    (out, stats)
+}
+
+/// The first result of [`keyframes`], if any: the initialisations after it are drawn but not
+/// solved, so the RNG is left where [`keyframes`] leaves it.
+pub fn first_keyframes(
+    world: &World,
+    state: &State,
+    object: usize,
+    place: Place,
+    attempts: usize,
+    stop: &Stop,
+    rng: &mut impl Rng,
+) -> Option<Keyframes> {
+    let mut first = None;
+    keyframes_each(world, state, object, place, attempts, stop, rng, |k, _| {
+        first = Some(k);
+        true
+    });
+    first
+}
+
+/// [`keyframes`], handing each feasible result to `take` as soon as it is found, until `take`
+/// returns `true` (then no further initialisation is solved): for a caller that needs only the
+/// first keyframes that work, such as a subproblem whose first grasp plans. The initialisations
+/// left are still drawn from the RNG, only not solved. `take` gets the RNG too; while it draws
+/// nothing from it, it sees exactly the results of [`keyframes`], in the same order, up to
+/// where it stops, and leaves the RNG where [`keyframes`] would. Returns the counts.
+#[allow(clippy::too_many_arguments)]
+pub fn keyframes_each<R: Rng>(
+    world: &World,
+    state: &State,
+    object: usize,
+    place: Place,
+    attempts: usize,
+    stop: &Stop,
+    rng: &mut R,
+    mut take: impl FnMut(Keyframes, &mut R) -> bool,
+) -> KeyframeStats {
     let prob = Problem::new(world, state, object, place);
     let c = state.objects[object];
     let reach = world.reach(object);
@@ -371,10 +415,9 @@ pub fn keyframes(
     } else {
         rng.random_range(0..faces.len())
     };
-    let mut out = Vec::new();
     let mut stats = KeyframeStats::default();
     // Every other initialisation, while faces last, starts at the middle of a face.
-    let grasp0 = |i: usize, rng: &mut dyn rand::RngCore| {
+    let grasp0 = |i: usize, rng: &mut R| {
         if i.is_multiple_of(2) && i / 2 < faces.len() {
             faces[(first_face + i / 2) % faces.len()]
         } else {
@@ -382,11 +425,9 @@ pub fn keyframes(
             c + Vec2::new(theta.cos(), theta.sin()) * reach
         }
     };
-    for i in 0..attempts {
-        if stop.stopped() {
-            break;
-        }
-        stats.attempts += 1;
+    // Attempt i's initialisation, drawn from the RNG in the same way whether it is solved or
+    // only skipped (see below).
+    let init = |i: usize, rng: &mut R| {
         let p0 = grasp0(i, rng);
         let z0 = match place {
             Place::At(z) => z,
@@ -403,41 +444,70 @@ pub fn keyframes(
                 rng.random_range(y0..=y1.max(y0)),
             ),
         };
+        (p0, z0)
+    };
+    for i in 0..attempts {
+        if stop.stopped() {
+            return stats;
+        }
+        stats.attempts += 1;
+        let (p0, z0) = init(i, rng);
         let (p, z) = prob.solve(p0, z0);
         if let Some(k) = prob.feasible(p, z) {
             stats.feasible += 1;
-            out.push(k);
+            if take(k, rng) {
+                // The initialisations left are drawn but not solved, so that the RNG goes on
+                // as if they had been: the caller's course is that of [`keyframes`].
+                for j in i + 1..attempts {
+                    init(j, rng);
+                }
+                return stats;
+            }
         }
+    }
+    if stats.feasible > 0 || stop.stopped() {
+        return stats;
     }
     // Nothing from the program: the grasps or places that work may be a thin set. The explicit
     // free sets find a point of it when it exists for the grasps they try (see [`exact`]).
-    if out.is_empty() && !stop.stopped() {
-        stats.attempts += 1;
-        out = exact::exact_keyframes(&prob, attempts.max(1), 1, EXACT_EXTENT * reach, None);
-        stats.feasible += out.len();
+    stats.attempts += 1;
+    let exact = exact::exact_keyframes(&prob, attempts.max(1), 1, EXACT_EXTENT * reach, None);
+    stats.feasible += exact.len();
+    let any = !exact.is_empty();
+    for k in exact {
+        if take(k, rng) {
+            return stats;
+        }
     }
     // Still nothing for a region: as many initialisations again start on the boundary of where
     // the object fits there (see [`window_places`]), for grasps the explicit sets did not try.
     if let Place::InRegion(g) = place
-        && out.is_empty()
+        && !any
         && !stop.stopped()
     {
         let window = window_places(world, state, object, &g);
-        for i in 0..attempts.min(window.len()) {
+        let init =
+            |i: usize, rng: &mut R| (grasp0(i, rng), window[rng.random_range(0..window.len())]);
+        let n = attempts.min(window.len());
+        for i in 0..n {
             if stop.stopped() {
                 break;
             }
             stats.attempts += 1;
-            let p0 = grasp0(i, rng);
-            let z0 = window[rng.random_range(0..window.len())];
+            let (p0, z0) = init(i, rng);
             let (p, z) = prob.solve(p0, z0);
             if let Some(k) = prob.feasible(p, z) {
                 stats.feasible += 1;
-                out.push(k);
+                if take(k, rng) {
+                    for j in i + 1..n {
+                        init(j, rng);
+                    }
+                    return stats;
+                }
             }
         }
     }
-    (out, stats)
+    stats
 }
 
 /// Feasible keyframes for moving `object` from `state` into region `g` (at most
