@@ -161,16 +161,17 @@ fn a_cube_tucked_across_a_ring_corridor_is_nudged_so_the_agent_steps_past_it() {
 #[test]
 fn a_chain_of_regrasps_round_a_corner_is_split_through_extreme_places() {
     // maze-hard: the box is pulled round the corner into the goal room in steps of a few
-    // centimetres, one regrasp each. At this seed the other passes settle at 8 pick-places;
-    // the split through the extreme places of the box's free sets (the box against one wall,
-    // the agent against another) takes a step out of the chain each time, down to 6.
+    // centimetres, one regrasp each. At this seed the other passes settle at 7 pick-places
+    // (8 before they bounded each carry before planning it); the split through the extreme
+    // places of the box's free sets (the box against one wall, the agent against another)
+    // takes a step out of the chain, down to 6.
     let p = load("maze-hard");
     let (without, with) = off_and_on(&p, 1547770354032021641, |c, split_free| OptimizeConfig {
         split_free,
         ..c
     });
     assert!(
-        with.optimized.carries + 2 <= without.optimized.carries,
+        with.optimized.carries < without.optimized.carries,
         "split: {:?}, without: {:?}",
         with.optimized,
         without.optimized
