@@ -357,6 +357,20 @@ impl<'s> Then<'s> {
             steps,
         }
     }
+
+    /// Whether carry `step` from `from`, then these steps, could still beat the best plan
+    /// (straight lines, [`super::skeleton::length_bound`]): where not, nothing of it is planned.
+    pub(super) fn admits(
+        &self,
+        opt: &Optimizer<'_>,
+        from: &crate::state::State,
+        step: Step,
+    ) -> bool {
+        let steps: Vec<Step> = std::iter::once(step)
+            .chain(self.steps.iter().copied())
+            .collect();
+        opt.can_beat(self.carries, self.walked, from, &steps)
+    }
 }
 
 /// Carries that [`shortest_carries`] planned, and whether it passed over keyframes whose
@@ -425,6 +439,26 @@ pub(super) fn shortest_carries(
     out
 }
 
+/// [`shortest_carries`] of `object` from `state` to `place`, followed by `then`; none where
+/// straight lines show that no such plan can beat the best one ([`Then::admits`]).
+pub(super) fn carries_within(
+    opt: &mut Optimizer<'_>,
+    state: &crate::state::State,
+    object: usize,
+    place: Place,
+    then: Then<'_>,
+) -> Vec<(crate::subproblem::PickPlace, crate::state::State)> {
+    let to = Step {
+        object,
+        place,
+        grasp: None,
+    };
+    if !then.admits(opt, state, to) {
+        return Vec::new();
+    }
+    shortest_carries(opt, state, object, place, Some(then)).carries
+}
+
 /// Sides, in reaches, of the square around its place where the carry after a changed one may
 /// end instead, when it has no carry to the place itself (see [`next_carries`]).
 pub(super) const NEXT_SQUARE: f64 = 2.0;
@@ -477,8 +511,7 @@ pub(super) fn try_then(
         walked: opt.walked_before(k) + super::skeleton::walked(&first.0),
         steps: rest,
     };
-    let steps: Vec<Step> = std::iter::once(next).chain(rest.iter().copied()).collect();
-    if !opt.can_beat(then.carries, then.walked, &first.1, &steps) {
+    if !then.admits(opt, &first.1, next) {
         return false;
     }
     for second in next_carries(opt, &first.1, next, Some(then)) {
@@ -515,19 +548,7 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
         }
         tried.push(i);
         let then = Then::after(opt, k, &skeleton[k + 1..]);
-        let place = Place::At(trail[i]);
-        let to = Step {
-            object: o,
-            place,
-            grasp: None,
-        };
-        let steps: Vec<Step> = std::iter::once(to)
-            .chain(then.steps.iter().copied())
-            .collect();
-        if !opt.can_beat(k, then.walked, &state, &steps) {
-            continue;
-        }
-        for first in shortest_carries(opt, &state, o, place, Some(then)).carries {
+        for first in carries_within(opt, &state, o, Place::At(trail[i]), then) {
             if try_then(opt, k, first, next, &skeleton[k + 2..], |_, _| true) {
                 return true;
             }

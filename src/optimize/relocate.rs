@@ -11,8 +11,8 @@
 
 use super::Optimizer;
 use super::free_places::square;
-use super::passes::{Then, shortest_carries, try_then};
-use super::skeleton::{Realised, Step, length_bound, walked};
+use super::passes::{Then, carries_within, try_then};
+use super::skeleton::{Realised, length_bound, walked};
 use crate::geometry::Vec2;
 use crate::keyframes::Place;
 use crate::motion::length;
@@ -127,19 +127,7 @@ fn relocate_carry(opt: &mut Optimizer<'_>, k: usize) -> bool {
     let current = local(&opt.best, k);
     let then = Then::after(opt, k, &skeleton[k + 1..]);
     for tile in tiles(&[placed], reach) {
-        let place = Place::InRegion(tile);
-        let to = Step {
-            object: o,
-            place,
-            grasp: None,
-        };
-        let steps: Vec<Step> = std::iter::once(to)
-            .chain(then.steps.iter().copied())
-            .collect();
-        if !opt.can_beat(k, then.walked, &state, &steps) {
-            continue;
-        }
-        for (pp, after) in shortest_carries(opt, &state, o, place, Some(then)).carries {
+        for (pp, after) in carries_within(opt, &state, o, Place::InRegion(tile), then) {
             // Straight lines bound the next carry from below: plan it only if that can gain.
             let bound = walked(&pp) + length_bound(opt.task, &after, &[next]);
             if bound >= current - MIN_GAIN * reach {
