@@ -401,12 +401,13 @@ pub(super) fn shortest_carries(
         passed_over: false,
     };
     let mut slots = 0;
+    // Where the agent and the object stand after a keyframe, rewritten for each one.
+    let mut after = state.clone();
     for f in found {
         if slots == PLACE_GRASPS || opt.late() {
             break;
         }
         if let Some(then) = then {
-            let mut after = state.clone();
             after.agent = f.place;
             after.objects[object] = f.object_at;
             if !opt.can_beat(
@@ -540,6 +541,7 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
     let state = opt.best.states[k].clone();
     // Denser near the carry's start: a carry cut short by a few centimetres often leaves the
     // agent the room it needs.
+    let then = Then::after(opt, k, &skeleton[k + 1..]);
     let mut tried = Vec::new();
     for t in 0..tries {
         let i = (n * t * t) / (tries * tries);
@@ -547,7 +549,6 @@ fn place_run(opt: &mut Optimizer<'_>, k: usize) -> bool {
             continue;
         }
         tried.push(i);
-        let then = Then::after(opt, k, &skeleton[k + 1..]);
         for first in carries_within(opt, &state, o, Place::At(trail[i]), then) {
             if try_then(opt, k, first, next, &skeleton[k + 2..], |_, _| true) {
                 return true;
