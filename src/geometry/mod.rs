@@ -4,6 +4,7 @@
 //! [`COLLISION_TOLERANCE`]; touching, and penetration up to it, is allowed. Several benchmark
 //! scenes have gaps exactly as wide as the agent, so this number is part of the model.
 
+mod core_distance;
 mod outline;
 mod rounded_box;
 mod segment;

@@ -3,21 +3,18 @@
 //!
 //! Every shape of the model is such a shape: a disk is a point core with the disk's radius, a
 //! rounded box is a box core of half extents `size / 2 - radius` inflated by `radius`. Splitting
-//! off the radius keeps every parry2d query on polygons, where it is exact, and the rounding is
-//! added analytically.
+//! off the radius keeps every query on sharp cores, where it is exact (parry2d's point
+//! projections, and the closed form of [`super::core_distance`] between two cores), and the
+//! rounding is added analytically.
 
 use parry2d_f64::math::{Pose, Vec2};
-use parry2d_f64::query;
 use parry2d_f64::shape::{Ball, Cuboid, Segment, Shape};
 
 use super::RoundedBox;
+use super::core_distance::{CorePolygon, core_distance};
 
 /// Half extents below this are treated as zero (the core degenerates to a segment or point).
 const DEGENERATE: f64 = 1e-12;
-
-/// A distance larger than any scene: the prediction margin handed to parry's contact query so
-/// that it always reports the signed distance.
-const FAR: f64 = 1e6;
 
 /// The sharp core of a [`Convex`].
 #[derive(Debug, Clone)]
@@ -275,28 +272,29 @@ impl Convex {
                     normal: -sd.normal,
                 }
             }
-            (Some(s1), Some(s2)) => {
-                let c = query::contact(&self.pose(a_at), s1, &other.pose(b_at), s2, FAR);
-                match c {
-                    Ok(Some(c)) => SignedDistance {
-                        distance: c.dist,
-                        normal: -c.normal1,
-                    },
-                    // Polygon pairs are always supported and never farther than FAR in a
-                    // scene; fall back to the center distance rather than panic.
-                    _ => {
-                        let (d, n) = signed_from_delta(a_at - b_at, 0.0);
-                        SignedDistance {
-                            distance: d,
-                            normal: n,
-                        }
-                    }
-                }
+            (Some(_), Some(_)) => {
+                let (distance, normal) = match (self.placed_core(a_at), other.placed_core(b_at)) {
+                    (Some(a), Some(b)) => core_distance(&a, &b),
+                    // Both cores are segments or boxes here.
+                    _ => signed_from_delta(a_at - b_at, 0.0),
+                };
+                SignedDistance { distance, normal }
             }
         };
         SignedDistance {
             distance: core.distance - inflate,
             normal: core.normal,
+        }
+    }
+
+    /// The sharp core placed at `at` in the world; `None` for a point core.
+    fn placed_core(&self, at: Vec2) -> Option<CorePolygon> {
+        let r = self.rot;
+        let turn = |v: Vec2| Vec2::new(r.x * v.x - r.y * v.y, r.y * v.x + r.x * v.y);
+        match &self.core {
+            Core::Point => None,
+            Core::Segment(s) => Some(CorePolygon::segment(at + turn(s.a), at + turn(s.b))),
+            Core::Cuboid(c) => Some(CorePolygon::oriented(at, r, c.half_extents)),
         }
     }
 
