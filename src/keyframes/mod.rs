@@ -80,15 +80,57 @@ struct Row {
     dz: Vec2,
 }
 
+/// The bounds of [`Convex::distance_lower_bound`] between one obstacle and one moving shape
+/// (the agent or the object), with the sums of their bounding radii and of their bounding
+/// boxes' half extents taken once: the program evaluates them at every iterate.
+#[derive(Debug, Clone, Copy)]
+struct Bound {
+    /// Bounding radii summed, plus [`AIM`], meters.
+    disks: f64,
+    /// Axis-aligned half extents summed, meters.
+    boxes: Vec2,
+}
+
+impl Bound {
+    fn new(mover: &Convex, obstacle: &Convex) -> Self {
+        Self {
+            disks: mover.bounding_radius() + obstacle.bounding_radius() + AIM,
+            boxes: mover.aabb_half_extents() + obstacle.aabb_half_extents(),
+        }
+    }
+
+    /// Whether the mover's center at `p` may be within [`AIM`] of the obstacle's at `at`: the
+    /// lower bound of [`Convex::distance_lower_bound`] is below it (the box bound counts only
+    /// when the boxes are apart, as there).
+    fn near(&self, p: Vec2, at: Vec2) -> bool {
+        let d = p - at;
+        let gap = d.abs() - self.boxes;
+        let boxes = gap.x.max(gap.y);
+        if boxes >= AIM {
+            return false;
+        }
+        d.length_squared() < self.disks * self.disks
+    }
+}
+
+/// An obstacle that can give a row: its shape, position and bounds against the agent and
+/// against the object.
+struct Near<'a> {
+    shape: &'a Convex,
+    at: Vec2,
+    agent: Bound,
+    object: Bound,
+}
+
 struct Problem<'a> {
     world: &'a World,
     state: &'a State,
     object: usize,
     place: Place,
-    /// The obstacles (shape, position) that can give an active row at the pick, and at the
-    /// place: those within reach of where the program's iterates can be (see [`Problem::new`]).
-    pick_near: Vec<(&'a Convex, Vec2)>,
-    place_near: Vec<(&'a Convex, Vec2)>,
+    /// The obstacles that can give an active row at the pick, and at the place: those within
+    /// reach of where the program's iterates can be (see [`Problem::new`]).
+    pick_near: Vec<Near<'a>>,
+    place_near: Vec<Near<'a>>,
 }
 
 impl<'a> Problem<'a> {
@@ -118,11 +160,17 @@ impl<'a> Problem<'a> {
         let mut place_near = Vec::new();
         for (_, o, at) in world.obstacles(&state.objects, mover) {
             let r = o.bounding_radius() + parts;
+            let near = || Near {
+                shape: o,
+                at,
+                agent: Bound::new(agent, o),
+                object: Bound::new(shape, o),
+            };
             if (at - c).length() < r + d {
-                pick_near.push((o, at));
+                pick_near.push(near());
             }
             if (at - center).length() < r + 2.0 * d + extent {
-                place_near.push((o, at));
+                place_near.push(near());
             }
         }
         Self {
@@ -156,13 +204,11 @@ impl<'a> Problem<'a> {
         // Agent clearance at the pick, with the object where it lies (it is excluded here: the
         // touch row handles it).
         // Bounds apart by more than the aim cannot give an active row.
-        let near =
-            |a: &Convex, pa: Vec2, b: &Convex, pb: Vec2| a.distance_lower_bound(pa, b, pb) < AIM;
-        for &(shape, at) in &self.pick_near {
-            if !near(agent, p, shape, at) {
+        for n in &self.pick_near {
+            if !n.agent.near(p, n.at) {
                 continue;
             }
-            let sd = agent.distance(p, shape, at);
+            let sd = agent.distance(p, n.shape, n.at);
             if sd.distance < AIM {
                 rows.push(Row {
                     value: AIM - sd.distance,
@@ -174,9 +220,9 @@ impl<'a> Problem<'a> {
         // At the place the agent is at p + (z - c).
         let q = p + (z - c);
         let z_free = !matches!(self.place, Place::At(_));
-        for &(shape, at) in &self.place_near {
-            let sd = if near(agent, q, shape, at) {
-                agent.distance(q, shape, at)
+        for n in &self.place_near {
+            let sd = if n.agent.near(q, n.at) {
+                agent.distance(q, n.shape, n.at)
             } else {
                 crate::geometry::SignedDistance {
                     distance: f64::INFINITY,
@@ -191,8 +237,8 @@ impl<'a> Problem<'a> {
                     dz,
                 });
             }
-            if z_free && near(self.object_shape(), z, shape, at) {
-                let so = self.object_shape().distance(z, shape, at);
+            if z_free && n.object.near(z, n.at) {
+                let so = self.object_shape().distance(z, n.shape, n.at);
                 if so.distance < AIM {
                     rows.push(Row {
                         value: AIM - so.distance,
