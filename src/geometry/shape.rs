@@ -109,21 +109,20 @@ impl Convex {
     /// The core's vertices relative to the shape's center, rotated into the world frame,
     /// counter-clockwise: one for a disk, two for a stadium, four for a box.
     pub fn core_vertices(&self) -> Vec<Vec2> {
-        let rot = parry2d_f64::math::Rot2::new(self.angle);
-        let local: Vec<Vec2> = match &self.core {
+        let turn = |v| self.turn(v);
+        match &self.core {
             Core::Point => vec![Vec2::ZERO],
-            Core::Segment(s) => vec![s.a, s.b],
+            Core::Segment(s) => vec![turn(s.a), turn(s.b)],
             Core::Cuboid(c) => {
                 let h = c.half_extents;
                 vec![
-                    Vec2::new(-h.x, -h.y),
-                    Vec2::new(h.x, -h.y),
-                    Vec2::new(h.x, h.y),
-                    Vec2::new(-h.x, h.y),
+                    turn(Vec2::new(-h.x, -h.y)),
+                    turn(Vec2::new(h.x, -h.y)),
+                    turn(Vec2::new(h.x, h.y)),
+                    turn(Vec2::new(-h.x, h.y)),
                 ]
             }
-        };
-        local.into_iter().map(|v| rot * v).collect()
+        }
     }
 
     /// Radius of the smallest disk around the local origin that contains the shape.
@@ -287,14 +286,22 @@ impl Convex {
         }
     }
 
+    /// `v` rotated by the shape's angle, with the rotation kept at construction (no sine and
+    /// cosine per call).
+    fn turn(&self, v: Vec2) -> Vec2 {
+        let r = self.rot;
+        Vec2::new(r.x * v.x - r.y * v.y, r.y * v.x + r.x * v.y)
+    }
+
     /// The sharp core placed at `at` in the world; `None` for a point core.
     fn placed_core(&self, at: Vec2) -> Option<CorePolygon> {
-        let r = self.rot;
-        let turn = |v: Vec2| Vec2::new(r.x * v.x - r.y * v.y, r.y * v.x + r.x * v.y);
         match &self.core {
             Core::Point => None,
-            Core::Segment(s) => Some(CorePolygon::segment(at + turn(s.a), at + turn(s.b))),
-            Core::Cuboid(c) => Some(CorePolygon::oriented(at, r, c.half_extents)),
+            Core::Segment(s) => Some(CorePolygon::segment(
+                at + self.turn(s.a),
+                at + self.turn(s.b),
+            )),
+            Core::Cuboid(c) => Some(CorePolygon::oriented(at, self.rot, c.half_extents)),
         }
     }
 
