@@ -6,6 +6,7 @@
 //! C-obstacles is exact: a passage exactly as wide as the mover is a line of positions with
 //! clearance 0, which a planner can follow.
 
+use super::kept_cobstacles::KeptCObstacles;
 use super::polygon::Polygon;
 use crate::geometry::{
     COLLISION_TOLERANCE, Convex, Grasp, Mover, Obstacle, Vec2, World, nearest_on_segment,
@@ -123,13 +124,29 @@ impl CSpace {
     /// [`CSpace::new`] with one more object left out of the obstacles (e.g. the object the agent
     /// is heading for).
     pub fn ignoring(world: &World, objects: &[Vec2], mover: Mover, ignored: Option<usize>) -> Self {
+        Self::ignoring_kept(world, objects, mover, ignored, None)
+    }
+
+    /// [`CSpace::ignoring`], taking its C-obstacles from `kept` where it has them (and keeping
+    /// the new ones there): the same space, bit for bit.
+    pub fn ignoring_kept(
+        world: &World,
+        objects: &[Vec2],
+        mover: Mover,
+        ignored: Option<usize>,
+        mut kept: Option<&mut KeptCObstacles>,
+    ) -> Self {
         let mut obstacles = Vec::new();
-        for (part, offset, _) in world.parts(mover, Vec2::ZERO) {
+        for (part, offset, carried_part) in world.parts(mover, Vec2::ZERO) {
+            let part_id = if carried_part { mover.carried() } else { None };
             for (obstacle, shape, c) in world.obstacles(objects, mover) {
                 if matches!((obstacle, ignored), (Obstacle::Object(i), Some(j)) if i == j) {
                     continue;
                 }
-                obstacles.push(CObstacle::of(part, offset, shape, c, obstacle));
+                obstacles.push(match kept.as_deref_mut() {
+                    Some(k) => k.of(part_id, part, offset, shape, c, obstacle),
+                    None => CObstacle::of(part, offset, shape, c, obstacle),
+                });
             }
         }
         Self::from_obstacles(obstacles, world.limits())

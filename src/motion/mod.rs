@@ -8,6 +8,7 @@
 mod cspace;
 mod exact;
 mod free_set;
+mod kept_cobstacles;
 mod lattice;
 mod polygon;
 mod roadmap;
@@ -19,6 +20,7 @@ mod spaces;
 pub use cspace::{CObstacle, CSpace, PLAN_MARGIN};
 pub use exact::{ExactConfig, ExactOutcome, exact_path, exact_path_in};
 pub use free_set::{Shifted, free_curve_points, free_vertices};
+pub use kept_cobstacles::KeptCObstacles;
 pub use lattice::{LatticeConfig, NEIGHBOURS_8, lattice_path};
 pub use polygon::Polygon;
 pub use roadmap::Roadmap;

@@ -11,6 +11,8 @@ use std::rc::Rc;
 
 use rustc_hash::FxHashMap;
 
+use super::cspace::CSpace;
+use super::kept_cobstacles::KeptCObstacles;
 use super::space::Space;
 use crate::geometry::{Mover, Vec2, World};
 
@@ -27,6 +29,8 @@ pub struct Spaces {
     /// By the bits of the object positions (the carried object's left out) and of the mover
     /// (carried object and offset).
     kept: RefCell<FxHashMap<Vec<u64>, Rc<Space>>>,
+    /// The C-obstacles of every space built so far, for the next ones.
+    cobstacles: RefCell<KeptCObstacles>,
 }
 
 impl Spaces {
@@ -35,8 +39,24 @@ impl Spaces {
         Self::default()
     }
 
+    /// No spaces yet, but the C-obstacles of earlier ones (of the same world): for a caller
+    /// that builds the spaces of one configuration after another, taking them back with
+    /// [`Spaces::into_cobstacles`].
+    pub fn with_cobstacles(cobstacles: KeptCObstacles) -> Self {
+        Self {
+            kept: RefCell::default(),
+            cobstacles: RefCell::new(cobstacles),
+        }
+    }
+
+    /// The C-obstacles of every space built so far, for [`Spaces::with_cobstacles`].
+    pub fn into_cobstacles(self) -> KeptCObstacles {
+        self.cobstacles.into_inner()
+    }
+
     /// The space of `mover` in `world` with the objects at `objects` ([`Space::of`]), the one
-    /// kept when it was asked for before.
+    /// kept when it was asked for before; a new one takes the C-obstacles it shares with those
+    /// built before from them (the same space, bit for bit).
     pub fn of(&self, world: &World, objects: &[Vec2], mover: Mover) -> Rc<Space> {
         // The carried object is no obstacle of its own carry: where it stood does not change
         // the space, so it is left out of the key (every carry with one grasp shares a space).
@@ -63,7 +83,14 @@ impl Spaces {
         if let Some(s) = self.kept.borrow().get(&key) {
             return Rc::clone(s);
         }
-        let s = Rc::new(Space::of(world, objects, mover));
+        let cs = CSpace::ignoring_kept(
+            world,
+            objects,
+            mover,
+            None,
+            Some(&mut self.cobstacles.borrow_mut()),
+        );
+        let s = Rc::new(Space::new(cs));
         let mut kept = self.kept.borrow_mut();
         if kept.len() >= MOST_SPACES {
             kept.clear();

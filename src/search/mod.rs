@@ -31,7 +31,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::geometry::Vec2;
 use crate::keyframes::Place;
 use crate::lgp::SolveFailure;
-use crate::motion::Spaces;
+use crate::motion::{KeptCObstacles, Spaces};
 use crate::plan::{Plan, validate};
 use crate::proof::{Unsolvable, prove_unsolvable};
 use crate::puzzle::Puzzle;
@@ -117,7 +117,16 @@ pub struct ForwardSearch {
     routes: Option<Routes>,
     /// The nodes before this index have their [`Node::progress`].
     measured: usize,
+    /// The C-obstacles of the spaces of every step so far, for the next steps' spaces.
+    cobstacles: KeptCObstacles,
 }
+
+// A search is handed between threads and shared with the Python bindings (a pyclass must be
+// `Send + Sync`): its caches hold no cells of their own between steps.
+const _: fn() = || {
+    fn shareable<T: Send + Sync>() {}
+    shareable::<ForwardSearch>();
+};
 
 impl ForwardSearch {
     /// A search from the puzzle's start with the given configuration and seed. The puzzle must
@@ -156,6 +165,7 @@ impl ForwardSearch {
             proof_tried: false,
             routes: None,
             measured: 0,
+            cobstacles: KeptCObstacles::new(),
         }
     }
 
@@ -317,7 +327,8 @@ impl ForwardSearch {
 
         // The spaces of x serve every subproblem from it: the free agent's one for all, a carry's
         // for every subproblem with its grasp.
-        let spaces = Spaces::new();
+        // Their C-obstacles are shared with those of every configuration before.
+        let spaces = Spaces::with_cobstacles(std::mem::take(&mut self.cobstacles));
         // `reachable(x, o)` per object, asked at most once per step: by the object's own
         // expansion and by the make-way test of the other objects' nudges.
         let mut reach = vec![None; x.objects.len()];
@@ -327,6 +338,7 @@ impl ForwardSearch {
             }
             self.expand(node, &x, o, &spaces, &mut reach, &mut events);
         }
+        self.cobstacles = spaces.into_cobstacles();
         events
     }
 
