@@ -98,6 +98,9 @@ fn apply(text: &str, edits: &[Edit]) -> String {
 
 /// Largest difference (radians) a rotation may come back with from a .g file, which stores it
 /// as a quaternion: the yaw read back is `atan2` of its cosine and sine, exact only to rounding.
+/// Per radian of the yaw written, too: the half angle's sine and cosine, and the whole turns
+/// taken off in the comparison, are only as exact as the angle's last bits (a mutated yaw of
+/// 8504 rad came back 1e-12 rad off).
 const QUATERNION_YAW: f64 = 1e-12;
 
 /// `back` with every angle that is within [`QUATERNION_YAW`] of `p`'s, up to whole turns,
@@ -107,7 +110,7 @@ fn yaws_as_in(mut back: Puzzle, p: &Puzzle) -> Puzzle {
     let snap = |b: &mut f64, a: f64| {
         let turn = std::f64::consts::TAU;
         let d = *b - a;
-        if (d - turn * (d / turn).round()).abs() <= QUATERNION_YAW {
+        if (d - turn * (d / turn).round()).abs() <= QUATERNION_YAW * (1.0 + a.abs()) {
             *b = a;
         }
     };
@@ -206,4 +209,15 @@ fn a_yaw_of_whole_turns_more_comes_back_from_g_as_the_same_pose() {
         "{before} {after}"
     );
     assert_eq!(back.walls[2].shape.center, p.walls[2].shape.center);
+}
+
+/// A yaw of thousands of radians (as the mutations write) is still the same pose after .g.
+#[test]
+fn a_yaw_of_thousands_of_radians_comes_back_from_g_as_the_same_pose() {
+    let mut p = puzzle::load(&common::own("plate-pocket-20"))
+        .expect("loads")
+        .puzzle;
+    let cube = p.objects.len() - 1;
+    p.objects[cube].shape.angle = 8504.0;
+    accepted_is_sound(&p);
 }
