@@ -22,7 +22,7 @@ use std::collections::BinaryHeap;
 use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::cspace::CSpace;
-use super::roadmap::{Circle, Roadmap, SLACK, tangent};
+use super::roadmap::{Circle, Leaving, Roadmap, SLACK, tangent};
 use crate::geometry::Vec2;
 use crate::stop::Stop;
 
@@ -57,6 +57,9 @@ pub enum ExactOutcome {
     /// answer.
     Unsupported,
 }
+
+/// The [`Entry::edge`] of a tangent that is not the roadmap's.
+const NO_EDGE: u32 = u32::MAX;
 
 /// A circle index standing for the start and the goal in keys.
 const START: u32 = u32::MAX - 1;
@@ -95,6 +98,9 @@ struct Entry {
     circle: u32,
     side: f64,
     leave: Vec2,
+    /// Index of the tangent in the roadmap's [`Roadmap::leaving`] of the parent's circle and
+    /// side, or [`NO_EDGE`] (from the start, or to the goal).
+    edge: u32,
     sweep: f64,
     arrive: Vec2,
     normal: Vec2,
@@ -203,18 +209,22 @@ fn astar(map: &Roadmap, start: Vec2, goal: Vec2, max_expansions: usize, stop: &S
         if closed.contains(&e.key) {
             continue;
         }
-        let ok = *segment_ok.entry(e.key).or_insert_with(|| {
+        let p = reached[e.parent as usize];
+        let check = || {
             (e.circle == GOAL || map.point_free(e.arrive))
                 && map.segment_free(e.leave, e.arrive, SLACK)
-        });
+        };
+        let ok = if e.edge == NO_EDGE {
+            *segment_ok.entry(e.key).or_insert_with(check)
+        } else {
+            map.leaving(p.circle, p.side)[e.edge as usize].free(check)
+        };
         if !ok {
             continue;
         }
-        let p = reached[e.parent as usize];
         if e.sweep > 0.0 {
             let c = q.circle(p.circle);
-            let pts = c.arc_points(p.side, p.normal, e.sweep);
-            if !map.chords_free(&c, p.arrive, &pts) {
+            if !map.arc_free(&c, p.arrive, p.side, p.normal, e.sweep) {
                 continue;
             }
         }
@@ -261,7 +271,8 @@ impl Query<'_> {
     }
 
     /// Queues every tangent that leaves state `r` (index `from`) in its circle's cone, turning
-    /// the way its side says, and arrives in the cone of its target.
+    /// the way its side says, and arrives in the cone of its target: to the corner circles (the
+    /// roadmap's [`Roadmap::leaving`], or from the start, computed here), then to the goal.
     fn expand(
         &self,
         r: &Reached,
@@ -270,51 +281,77 @@ impl Query<'_> {
         closed: &FxHashSet<u64>,
     ) {
         let a = self.circle(r.circle);
-        let n = self.map.circles().len() as u32;
-        let targets = (0..n).filter(|&k| k != r.circle);
-        for k in targets.chain(std::iter::once(GOAL)) {
-            let b = self.circle(k);
-            for sb in [1.0, -1.0] {
-                if k == GOAL && sb < 0.0 {
-                    continue;
-                }
-                let Some((leave, arrive, rt)) = tangent(&a, r.side, &b, sb) else {
-                    continue;
-                };
-                // The cheap tests first: both cones, then whether it was expanded; the turn on
-                // `a` (an arc tangent) last.
-                let out = rt * r.side;
-                let normal = rt * sb;
-                if (r.circle != START && !a.supports(out)) || !b.supports(normal) {
-                    continue;
-                }
-                let kk = key(r.circle, r.side, k, sb);
-                if closed.contains(&kk) {
-                    continue;
-                }
-                let sweep = if r.circle == START {
-                    0.0
-                } else {
-                    match a.sweep(r.side, r.normal, out) {
-                        Some(s) => s,
-                        None => continue,
+        if r.circle == START {
+            let n = self.map.circles().len() as u32;
+            for k in 0..n {
+                let b = self.circle(k);
+                for sb in [1.0, -1.0] {
+                    let Some((leave, arrive, rt)) = tangent(&a, r.side, &b, sb) else {
+                        continue;
+                    };
+                    if !b.supports(rt * sb) {
+                        continue;
                     }
-                };
-                let g = r.g + a.radius * sweep + (arrive - leave).length();
-                open.push(Entry {
-                    f: g + (self.goal - arrive).length(),
-                    g,
-                    key: kk,
-                    parent: from,
-                    circle: k,
-                    side: sb,
-                    leave,
-                    sweep,
-                    arrive,
-                    normal,
-                });
+                    let t = Leaving::new(k, sb, leave, arrive, rt);
+                    self.queue(r, from, &a, &t, NO_EDGE, open, closed);
+                }
+            }
+        } else {
+            for (i, t) in self.map.leaving(r.circle, r.side).iter().enumerate() {
+                self.queue(r, from, &a, t, i as u32, open, closed);
             }
         }
+        let b = self.circle(GOAL);
+        let Some((leave, arrive, rt)) = tangent(&a, r.side, &b, 1.0) else {
+            return;
+        };
+        if r.circle != START && !a.supports(rt * r.side) {
+            return;
+        }
+        let t = Leaving::new(GOAL, 1.0, leave, arrive, rt);
+        self.queue(r, from, &a, &t, NO_EDGE, open, closed);
+    }
+
+    /// Queues tangent `t` leaving state `r` (index `from`, on circle `a`; the tangent's index
+    /// in the roadmap's [`Roadmap::leaving`] of `a`, or [`NO_EDGE`]) unless its state was
+    /// expanded or the turn on `a` to it leaves the cone; both cones are checked already.
+    #[allow(clippy::too_many_arguments)]
+    fn queue(
+        &self,
+        r: &Reached,
+        from: u32,
+        a: &Circle,
+        t: &Leaving,
+        edge: u32,
+        open: &mut BinaryHeap<Entry>,
+        closed: &FxHashSet<u64>,
+    ) {
+        let kk = key(r.circle, r.side, t.target, t.side);
+        if closed.contains(&kk) {
+            return;
+        }
+        let sweep = if r.circle == START {
+            0.0
+        } else {
+            match a.sweep(r.side, r.normal, t.rt * r.side) {
+                Some(s) => s,
+                None => return,
+            }
+        };
+        let g = r.g + a.radius * sweep + t.length;
+        open.push(Entry {
+            f: g + (self.goal - t.arrive).length(),
+            g,
+            key: kk,
+            parent: from,
+            circle: t.target,
+            side: t.side,
+            leave: t.leave,
+            edge,
+            sweep,
+            arrive: t.arrive,
+            normal: t.rt * t.side,
+        });
     }
 }
 
@@ -425,5 +462,34 @@ mod tests {
             }
         }
         assert!(none > 20 && found > 20, "{none} {found}");
+    }
+
+    /// A roadmap that has answered queries (its tangents and their checks kept) answers the
+    /// next one exactly as a fresh roadmap does: random rooms, many queries per roadmap.
+    #[test]
+    fn a_used_roadmap_answers_as_a_fresh_one() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(8);
+        let mut found = 0;
+        for _ in 0..40 {
+            let obstacles: Vec<CObstacle> = (0..rng.random_range(3..10))
+                .map(|i| {
+                    let c = Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0));
+                    let h = Vec2::new(rng.random_range(0.05..0.6), rng.random_range(0.05..0.6));
+                    box_obstacle(c, h, rng.random_range(0.0..0.3), i)
+                })
+                .collect();
+            let cs = CSpace::from_obstacles(obstacles, [-3.0, 3.0, -3.0, 3.0]);
+            let used = Roadmap::new(&cs);
+            let start = Vec2::new(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
+            for _ in 0..20 {
+                let goal = Vec2::new(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
+                let (stop, cfg) = (Stop::never(), ExactConfig::default());
+                let again = exact_path_in(&used, &cs, start, goal, &cfg, &stop);
+                let fresh = exact_path_in(&Roadmap::new(&cs), &cs, start, goal, &cfg, &stop);
+                assert_eq!(again, fresh);
+                found += usize::from(matches!(again, ExactOutcome::Found(ref p) if p.len() > 2));
+            }
+        }
+        assert!(found > 100, "{found}");
     }
 }

@@ -16,6 +16,8 @@
 //! only when `n` lies in the corner's normal cone (the line supports the polygon there).
 
 use std::f64::consts::TAU;
+use std::sync::OnceLock;
+use std::sync::atomic::{AtomicU8, Ordering};
 
 use super::cspace::{CObstacle, CSpace, PLAN_MARGIN};
 use super::polygon::Polygon;
@@ -196,12 +198,66 @@ pub fn tangent(a: &Circle, sa: f64, b: &Circle, sb: f64) -> Option<(Vec2, Vec2, 
     ))
 }
 
+/// A tangent that leaves a corner circle with a side and arrives at another corner circle
+/// with `side`, both cones supporting it: an edge of the tangent graph, fixed by the roadmap
+/// alone (the exact planner's expansions of one circle and side, in every query).
+#[derive(Debug)]
+pub struct Leaving {
+    /// Index of the circle it arrives at.
+    pub target: u32,
+    /// The side it arrives with (`+1` or `-1`).
+    pub side: f64,
+    /// Where it leaves the first circle and where it meets the target (meters).
+    pub leave: Vec2,
+    pub arrive: Vec2,
+    /// `right(d)` of its unit direction `d` ([`tangent`]).
+    pub rt: Vec2,
+    /// Its length, `|arrive - leave|` (meters).
+    pub length: f64,
+    /// Whether its segment and its end are free ([`Leaving::free`]): 0 not known yet, 1 free,
+    /// 2 not.
+    free: AtomicU8,
+}
+
+impl Leaving {
+    /// The tangent from `leave` to `arrive` (see the fields), its segment not checked yet.
+    pub fn new(target: u32, side: f64, leave: Vec2, arrive: Vec2, rt: Vec2) -> Self {
+        Self {
+            target,
+            side,
+            leave,
+            arrive,
+            rt,
+            length: (arrive - leave).length(),
+            free: AtomicU8::new(0),
+        }
+    }
+
+    /// `check()`, the test of whether this tangent is free, answered once: a tangent of a
+    /// roadmap is the same in every query, so is its answer (`check` must depend on the
+    /// tangent alone).
+    pub fn free(&self, check: impl FnOnce() -> bool) -> bool {
+        match self.free.load(Ordering::Relaxed) {
+            1 => true,
+            2 => false,
+            _ => {
+                let ok = check();
+                self.free.store(if ok { 1 } else { 2 }, Ordering::Relaxed);
+                ok
+            }
+        }
+    }
+}
+
 /// The shrunk C-obstacles of one mover and their corner circles.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Roadmap {
     obstacles: Vec<Rounded>,
     circles: Vec<Circle>,
     limits: [f64; 4],
+    /// Per circle and side (index `2 circle + (side < 0)`), the tangents leaving it
+    /// ([`Roadmap::leaving`]), computed on first use.
+    leaving: Vec<OnceLock<Box<[Leaving]>>>,
 }
 
 impl Roadmap {
@@ -244,16 +300,45 @@ impl Roadmap {
                 }
             }
         }
+        let leaving = (0..2 * circles.len()).map(|_| OnceLock::new()).collect();
         Self {
             obstacles,
             circles,
             limits: cs.limits(),
+            leaving,
         }
     }
 
     /// The corner circles kept.
     pub fn circles(&self) -> &[Circle] {
         &self.circles
+    }
+
+    /// The tangents that leave circle `i` (an index into [`Roadmap::circles`]) turning with
+    /// `side` and arrive at another circle, where both circles' cones support them, by target
+    /// and then side (`+1` first): computed on the first call for this circle and side, the same
+    /// slice after. Their segments are not checked.
+    pub fn leaving(&self, i: u32, side: f64) -> &[Leaving] {
+        let slot = 2 * i as usize + usize::from(side < 0.0);
+        self.leaving[slot].get_or_init(|| {
+            let a = self.circles[i as usize];
+            let mut out = Vec::new();
+            for (k, b) in self.circles.iter().enumerate() {
+                if k == i as usize {
+                    continue;
+                }
+                for sb in [1.0, -1.0] {
+                    let Some((leave, arrive, rt)) = tangent(&a, side, b, sb) else {
+                        continue;
+                    };
+                    if !a.supports(rt * side) || !b.supports(rt * sb) {
+                        continue;
+                    }
+                    out.push(Leaving::new(k as u32, sb, leave, arrive, rt));
+                }
+            }
+            out.into_boxed_slice()
+        })
     }
 
     fn within_limits(&self, p: Vec2) -> bool {
@@ -274,31 +359,64 @@ impl Roadmap {
             && self.obstacles.iter().all(|o| o.segment_clear(a, b, slack))
     }
 
-    /// Whether the chords of an arc of `circle` (see [`Circle::arc_points`]) from `start` are
-    /// free, within [`SAGITTA`], and within the limits. Obstacle by obstacle: the circle's own
-    /// obstacle is clear by construction (the arc stays in the corner's cone, at the corner's
-    /// radius); one whose bounds miss the chords', or whose clearance at the circle's center
-    /// exceeds its radius (every chord lies in the disk), is clear at once; only the rest test
-    /// each chord.
-    pub fn chords_free(&self, circle: &Circle, start: Vec2, points: &[Vec2]) -> bool {
+    /// Whether the chords of the arc of `circle` from `start` (its point at outward normal
+    /// `from`) turning `sweep` radians with `side` ([`Circle::arc_points`]) are free, within
+    /// [`SAGITTA`], and within the limits. Obstacle by obstacle: the circle's own obstacle is
+    /// clear by construction (the arc stays in the corner's cone, at the corner's radius); one
+    /// whose bounds miss the chords', or whose clearance at the circle's center exceeds its
+    /// radius (every chord lies in the disk), is clear at once; only the rest test each chord.
+    /// The chords' points are computed only when the circle's own bounds do not settle the
+    /// limits and some obstacle (their superset) needs them.
+    pub fn arc_free(
+        &self,
+        circle: &Circle,
+        start: Vec2,
+        side: f64,
+        from: Vec2,
+        sweep: f64,
+    ) -> bool {
         let slack = SAGITTA + SLACK;
-        let (mut lo, mut hi) = (start, start);
-        for &p in points {
-            lo = lo.min(p);
-            hi = hi.max(p);
+        // Every point of the arc, and `start`, lies within this of the center (rounding of the
+        // turned unit normal included).
+        let reach = circle.radius * (1.0 + 1e-9) + 1e-12;
+        let (disk_lo, disk_hi) = (
+            circle.center - Vec2::splat(reach),
+            circle.center + Vec2::splat(reach),
+        );
+        let mut chords: Option<(Vec<Vec2>, Vec2, Vec2)> = None;
+        let arc = |chords: &mut Option<(Vec<Vec2>, Vec2, Vec2)>| {
+            if chords.is_none() {
+                let points = circle.arc_points(side, from, sweep);
+                let (mut lo, mut hi) = (start, start);
+                for &p in &points {
+                    lo = lo.min(p);
+                    hi = hi.max(p);
+                }
+                *chords = Some((points, lo, hi));
+            }
+        };
+        if !(self.within_limits(disk_lo) && self.within_limits(disk_hi)) {
+            arc(&mut chords);
+            let (_, lo, hi) = chords.as_ref().expect("computed above");
+            if !(self.within_limits(*lo) && self.within_limits(*hi)) {
+                return false;
+            }
         }
-        if !(self.within_limits(lo) && self.within_limits(hi)) {
-            return false;
-        }
-        let (lo, hi) = (lo - Vec2::splat(slack), hi + Vec2::splat(slack));
+        let (disk_lo, disk_hi) = (disk_lo - Vec2::splat(slack), disk_hi + Vec2::splat(slack));
         self.obstacles.iter().enumerate().all(|(i, o)| {
             if i as u32 == circle.owner
-                || hi.x < o.lo.x
-                || hi.y < o.lo.y
-                || lo.x > o.hi.x
-                || lo.y > o.hi.y
+                || disk_hi.x < o.lo.x
+                || disk_hi.y < o.lo.y
+                || disk_lo.x > o.hi.x
+                || disk_lo.y > o.hi.y
                 || o.core.signed_distance(circle.center) - o.radius - circle.radius >= -slack
             {
+                return true;
+            }
+            arc(&mut chords);
+            let (points, lo, hi) = chords.as_ref().expect("computed above");
+            let (lo, hi) = (*lo - Vec2::splat(slack), *hi + Vec2::splat(slack));
+            if hi.x < o.lo.x || hi.y < o.lo.y || lo.x > o.hi.x || lo.y > o.hi.y {
                 return true;
             }
             let mut prev = start;
@@ -369,6 +487,115 @@ mod tests {
             let mid = (prev + p) / 2.0;
             assert!(0.2 - (mid - c.center).length() <= SAGITTA + 1e-15);
             prev = p;
+        }
+    }
+
+    /// The arc test with its shortcuts (bounds of the whole disk, clearance at the center,
+    /// chords only when needed) agrees with testing every chord against every other obstacle
+    /// and the limits: random boxes, every corner circle, random starts and sweeps.
+    #[test]
+    fn the_arc_test_agrees_with_testing_every_chord() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+        let (mut free, mut blocked) = (0, 0);
+        for _ in 0..100 {
+            let obstacles = (0..rng.random_range(2..9))
+                .map(|i| {
+                    let c = Vec2::new(rng.random_range(-1.5..1.5), rng.random_range(-1.5..1.5));
+                    let h = Vec2::new(rng.random_range(0.05..0.4), rng.random_range(0.05..0.4));
+                    let corners = [
+                        c - h,
+                        c + Vec2::new(h.x, -h.y),
+                        c + h,
+                        c + Vec2::new(-h.x, h.y),
+                    ];
+                    CObstacle {
+                        core: Polygon::hull(&corners),
+                        radius: rng.random_range(0.0..0.3),
+                        obstacle: crate::geometry::Obstacle::Wall(i),
+                    }
+                })
+                .collect();
+            let cs = CSpace::from_obstacles(obstacles, [-1.6, 1.6, -1.6, 1.6]);
+            let map = Roadmap::new(&cs);
+            for c in map.circles() {
+                let side = if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+                let from = rotate(Vec2::X, rng.random_range(0.0..TAU));
+                let sweep = rng.random_range(0.0..std::f64::consts::PI);
+                let start = c.center + from * c.radius;
+                let points = c.arc_points(side, from, sweep);
+                let slack = SAGITTA + SLACK;
+                let within = std::iter::once(start)
+                    .chain(points.iter().copied())
+                    .all(|p| map.within_limits(p));
+                let reference = within
+                    && map.obstacles.iter().enumerate().all(|(i, o)| {
+                        i as u32 == c.owner || {
+                            let mut prev = start;
+                            points.iter().all(|&p| {
+                                let ok = o.segment_clear(prev, p, slack);
+                                prev = p;
+                                ok
+                            })
+                        }
+                    });
+                assert_eq!(map.arc_free(c, start, side, from, sweep), reference);
+                if reference {
+                    free += 1;
+                } else {
+                    blocked += 1;
+                }
+            }
+        }
+        assert!(free > 100 && blocked > 100, "{free} {blocked}");
+    }
+
+    /// The tangents leaving a circle are the same slice on every call, each with both cones
+    /// supporting it, and they are every such tangent to the other circles.
+    #[test]
+    fn leaving_lists_every_supported_tangent_once() {
+        let corners = |c: Vec2, h: Vec2| {
+            Polygon::hull(&[
+                c - h,
+                c + Vec2::new(h.x, -h.y),
+                c + h,
+                c + Vec2::new(-h.x, h.y),
+            ])
+        };
+        let obstacles = (0..3)
+            .map(|i| CObstacle {
+                core: corners(
+                    Vec2::new(i as f64 * 0.9 - 0.9, 0.2 * i as f64),
+                    Vec2::splat(0.2),
+                ),
+                radius: 0.1,
+                obstacle: crate::geometry::Obstacle::Wall(i),
+            })
+            .collect();
+        let map = Roadmap::new(&CSpace::from_obstacles(obstacles, [-3.0, 3.0, -3.0, 3.0]));
+        let n = map.circles().len() as u32;
+        assert_eq!(n, 12);
+        for i in 0..n {
+            for side in [1.0, -1.0] {
+                let first = map.leaving(i, side);
+                assert!(std::ptr::eq(first, map.leaving(i, side)));
+                let a = map.circles()[i as usize];
+                let mut expected = Vec::new();
+                for k in (0..n).filter(|&k| k != i) {
+                    let b = map.circles()[k as usize];
+                    for sb in [1.0, -1.0] {
+                        if let Some((_, _, rt)) = tangent(&a, side, &b, sb)
+                            && a.supports(rt * side)
+                            && b.supports(rt * sb)
+                        {
+                            expected.push((k, sb));
+                        }
+                    }
+                }
+                let got: Vec<(u32, f64)> = first.iter().map(|t| (t.target, t.side)).collect();
+                assert_eq!(got, expected);
+                assert!(!got.is_empty());
+            }
         }
     }
 }
