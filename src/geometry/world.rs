@@ -228,6 +228,11 @@ impl World {
                 if (mid - c).length() > len / 2.0 + shape.bounding_radius() + 1e-9 {
                     return true;
                 }
+                // Reject: the segment misses the obstacle's bounding box (the shape lies in it,
+                // so the segment penetrates nothing).
+                if segment_misses_box(a - c, b - c, shape.aabb_half_extents() + Vec2::splat(1e-9)) {
+                    return true;
+                }
                 ray.distance(a, shape, c).distance >= -COLLISION_TOLERANCE
             })
     }
@@ -249,5 +254,49 @@ impl World {
                 && me.distance(at, shape, *c).distance < -COLLISION_TOLERANCE
         })
         .map(|(o, _, _)| o)
+    }
+}
+
+/// Whether the segment `a`-`b` misses the axis-aligned box of half extents `h` around the
+/// origin, by the separating axes of a segment and a box: the two box axes and the segment's
+/// normal.
+fn segment_misses_box(a: Vec2, b: Vec2, h: Vec2) -> bool {
+    let mid = (a + b) / 2.0;
+    let half = (b - a) / 2.0;
+    mid.x.abs() > h.x + half.x.abs()
+        || mid.y.abs() > h.y + half.y.abs()
+        || mid.perp_dot(half).abs() > h.x * half.y.abs() + h.y * half.x.abs()
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+
+    use super::*;
+
+    /// The box test agrees with sampling the segment finely: a segment it calls missing has no
+    /// sample in the box, and one with a sample in the box is never called missing.
+    #[test]
+    fn a_segment_misses_a_box_exactly_when_no_point_of_it_is_inside() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+        let (mut missed, mut hit) = (0, 0);
+        for _ in 0..5000 {
+            let h = Vec2::new(rng.random_range(0.01..1.0), rng.random_range(0.01..1.0));
+            let p = |rng: &mut rand::rngs::StdRng| {
+                Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0))
+            };
+            let (a, b) = (p(&mut rng), p(&mut rng));
+            let inside = (0..=2000).any(|k| {
+                let q = a + (b - a) * (k as f64 / 2000.0);
+                q.x.abs() <= h.x && q.y.abs() <= h.y
+            });
+            if segment_misses_box(a, b, h) {
+                assert!(!inside, "{a} {b} {h}");
+                missed += 1;
+            } else if inside {
+                hit += 1;
+            }
+        }
+        assert!(missed > 1000 && hit > 1000, "{missed} {hit}");
     }
 }
