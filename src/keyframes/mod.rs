@@ -11,6 +11,7 @@
 //! then re-checked exactly.
 
 mod exact;
+mod lu4;
 mod window;
 
 pub use window::{WINDOW_SPACING, window_places};
@@ -314,7 +315,7 @@ impl<'a> Problem<'a> {
             for k in 0..4 {
                 a[(k, k)] += lambda;
             }
-            let Some(step) = a.lu().solve(&(-g)) else {
+            let Some(step) = lu4::solve(a.transpose().data.0, (-g).data.0[0]) else {
                 break;
             };
             let (np, nz) = (
