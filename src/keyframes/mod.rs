@@ -12,9 +12,12 @@
 
 mod exact;
 mod lu4;
+mod shortlist;
 mod window;
 
 pub use window::{WINDOW_SPACING, window_places};
+
+use shortlist::Shortlist;
 
 use nalgebra::{Matrix4, Vector4};
 use rand::Rng;
@@ -190,7 +193,10 @@ impl<'a> Problem<'a> {
 
     /// Residuals at (p, z), into `rows` (cleared first). Their `dz` is zero when the place is
     /// a point.
-    fn rows(&self, p: Vec2, z: Vec2, rows: &mut Vec<Row>) {
+    ///
+    /// `near` holds the shortlists of the pick's and the place's obstacles, kept from one call
+    /// to the next of one solve (they change nothing in the rows, only what is evaluated).
+    fn rows(&self, p: Vec2, z: Vec2, rows: &mut Vec<Row>, near: &mut [Shortlist; 2]) {
         let w = self.world;
         let c = self.state.objects[self.object];
         rows.clear();
@@ -205,7 +211,8 @@ impl<'a> Problem<'a> {
         // Agent clearance at the pick, with the object where it lies (it is excluded here: the
         // touch row handles it).
         // Bounds apart by more than the aim cannot give an active row.
-        for n in &self.pick_near {
+        for &i in near[0].around(&self.pick_near, p, None) {
+            let n = &self.pick_near[i as usize];
             if !n.agent.near(p, n.at) {
                 continue;
             }
@@ -221,7 +228,8 @@ impl<'a> Problem<'a> {
         // At the place the agent is at p + (z - c).
         let q = p + (z - c);
         let z_free = !matches!(self.place, Place::At(_));
-        for n in &self.place_near {
+        for &i in near[1].around(&self.place_near, q, z_free.then_some(z)) {
+            let n = &self.place_near[i as usize];
             let sd = if n.agent.near(q, n.at) {
                 agent.distance(q, n.shape, n.at)
             } else {
@@ -299,7 +307,8 @@ impl<'a> Problem<'a> {
         let cost = |rows: &[Row]| rows.iter().map(|r| r.value * r.value).sum::<f64>();
         let mut lambda = 1e-3;
         let (mut rows, mut trial) = (Vec::new(), Vec::new());
-        self.rows(p, z, &mut rows);
+        let mut near = [Shortlist::default(), Shortlist::default()];
+        self.rows(p, z, &mut rows, &mut near);
         let mut current = cost(&rows);
         for _ in 0..ITERATIONS {
             if current < 1e-14 {
@@ -322,7 +331,7 @@ impl<'a> Problem<'a> {
                 p + Vec2::new(step[0], step[1]),
                 z + Vec2::new(step[2], step[3]),
             );
-            self.rows(np, nz, &mut trial);
+            self.rows(np, nz, &mut trial, &mut near);
             let new_cost = cost(&trial);
             if new_cost < current {
                 p = np;
