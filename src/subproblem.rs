@@ -5,7 +5,7 @@ use rand::Rng;
 
 use crate::geometry::{Grasp, Mover, Vec2};
 use crate::keyframes::{self, KeyframeStats, Place};
-use crate::motion::{self, MotionConfig, MotionFailure, Spaces};
+use crate::motion::{MotionConfig, MotionFailure, Spaces};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::task::Task;
@@ -264,9 +264,17 @@ fn plan_grasp(
             Part::Walk => (Mover::Free, state.agent, k.pick),
             Part::Carry => (Mover::Carry(k.grasp), k.pick, k.place),
         };
-        let space = spaces.of(world, &state.objects, mover);
         stats.motion_queries += 1;
-        let found = motion::plan_in(&space, mover, from, to, &cfg.motion, stop, rng);
+        let found = spaces.plan(
+            world,
+            &state.objects,
+            mover,
+            from,
+            to,
+            &cfg.motion,
+            stop,
+            rng,
+        );
         if found != Err(MotionFailure::Stopped) {
             let tally = match part {
                 Part::Walk => &mut stats.walks,

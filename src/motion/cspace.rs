@@ -83,6 +83,12 @@ impl CObstacle {
         q + dir * self.radius
     }
 
+    /// Whether the straight motion from `p` to `q` penetrates this C-obstacle by at most
+    /// `depth` meters ([`CSpace::segment_within`]'s test of one obstacle and piece).
+    pub fn within(&self, p: Vec2, q: Vec2, depth: f64) -> bool {
+        self.core.segment_at_least(p, q, self.radius - depth)
+    }
+
     /// This C-obstacle shrunk by `d` meters (its radius first, then its core); `None` when it
     /// is thinner than that and vanishes.
     pub fn shrunk(&self, d: f64) -> Option<Self> {
@@ -331,17 +337,25 @@ impl CSpace {
         }
         // A bucket lists every obstacle within REACH of it, so a piece no longer than REACH /
         // 2 is fully covered by the bucket of its midpoint.
-        let len = (b - a).length();
-        let pieces = ((len / (REACH / 2.0)).ceil() as usize).max(1);
-        (0..pieces).all(|k| {
-            let p = a + (b - a) * (k as f64 / pieces as f64);
-            let q = a + (b - a) * ((k + 1) as f64 / pieces as f64);
+        pieces(a, b).all(|(p, q)| {
             self.near((p + q) / 2.0).iter().all(|&i| {
                 let o = &self.obstacles[i as usize];
-                o.core.segment_at_least(p, q, o.radius - depth)
+                o.within(p, q, depth)
             })
         })
     }
+}
+
+/// The pieces [`CSpace::segment_within`] tests the segment `a`-`b` in: equal parts no longer
+/// than half of [`REACH`], as pairs of ends.
+pub(super) fn pieces(a: Vec2, b: Vec2) -> impl Iterator<Item = (Vec2, Vec2)> {
+    let len = (b - a).length();
+    let pieces = ((len / (REACH / 2.0)).ceil() as usize).max(1);
+    (0..pieces).map(move |k| {
+        let p = a + (b - a) * (k as f64 / pieces as f64);
+        let q = a + (b - a) * ((k + 1) as f64 / pieces as f64);
+        (p, q)
+    })
 }
 
 /// The walls' C-obstacles for `mover` alone (no offset), each shrunk by `shrink` meters (those

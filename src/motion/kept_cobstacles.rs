@@ -46,17 +46,27 @@ impl KeptCObstacles {
         at: Vec2,
         obstacle: Obstacle,
     ) -> CObstacle {
+        self.get(part_id, part, offset, shape, at, obstacle).clone()
+    }
+
+    /// [`KeptCObstacles::of`], lent rather than copied.
+    pub fn get(
+        &mut self,
+        part_id: Option<usize>,
+        part: &Convex,
+        offset: Vec2,
+        shape: &Convex,
+        at: Vec2,
+        obstacle: Obstacle,
+    ) -> &CObstacle {
         let shift = at - offset;
         let key = (part_id, obstacle, [shift.x.to_bits(), shift.y.to_bits()]);
-        if let Some(o) = self.kept.get(&key) {
-            return o.clone();
-        }
-        let o = CObstacle::of(part, offset, shape, at, obstacle);
-        if self.kept.len() >= MOST_KEPT {
+        if self.kept.len() >= MOST_KEPT && !self.kept.contains_key(&key) {
             self.kept.clear();
         }
-        self.kept.insert(key, o.clone());
-        o
+        self.kept
+            .entry(key)
+            .or_insert_with(|| CObstacle::of(part, offset, shape, at, obstacle))
     }
 }
 

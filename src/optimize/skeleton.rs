@@ -305,8 +305,17 @@ pub fn walk(
     stats: &mut SubStats,
 ) -> Option<Vec<Vec2>> {
     stats.motion_queries += 1;
-    let space = spaces.of(task.world(), &state.objects, Mover::Free);
-    let found = motion::plan_in(&space, Mover::Free, state.agent, to, &cfg.motion, stop, rng);
+    let (world, objects) = (task.world(), &state.objects);
+    let found = spaces.plan(
+        world,
+        objects,
+        Mover::Free,
+        state.agent,
+        to,
+        &cfg.motion,
+        stop,
+        rng,
+    );
     if found != Err(MotionFailure::Stopped) {
         stats.walks.count(found.is_ok());
     }
@@ -333,8 +342,16 @@ pub fn carry_after(
     let at = place - offset;
     stats.motion_queries += 1;
     let mover = Mover::Carry(grasp);
-    let cs = spaces.of(task.world(), &state.objects, mover);
-    let found = motion::plan_in(&cs, mover, pick, at, &cfg.motion, stop, rng);
+    let found = spaces.plan(
+        task.world(),
+        &state.objects,
+        mover,
+        pick,
+        at,
+        &cfg.motion,
+        stop,
+        rng,
+    );
     if found != Err(MotionFailure::Stopped) {
         stats.carries.count(found.is_ok());
     }
