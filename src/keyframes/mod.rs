@@ -6,9 +6,9 @@
 //! point, the object's place `z`. Constraints, as least-squares residuals that vanish when met:
 //! touch (the agent's signed distance to the object is 0), clearance of the agent at the grasp,
 //! clearance of the agent and of the object at the place (signed distances at least a small
-//! margin), and `z` inside the region. Gradients are the contact normals of parry2d's signed
-//! distances. Gauss-Newton steps with a Levenberg damping solve it (nalgebra); every result is
-//! then re-checked exactly.
+//! margin), and `z` inside the region. Gradients are the contact normals of the signed
+//! distances. Gauss-Newton steps with a Levenberg damping solve it (the 4 x 4 normal equations
+//! by `lu4`); every result is then re-checked exactly.
 
 mod exact;
 mod lu4;
@@ -19,7 +19,6 @@ pub use window::{WINDOW_SPACING, window_places};
 
 use shortlist::Shortlist;
 
-use nalgebra::{Matrix4, Vector4};
 use rand::Rng;
 
 use crate::geometry::{Convex, Grasp, Mover, Vec2, World};
@@ -314,17 +313,27 @@ impl<'a> Problem<'a> {
             if current < 1e-14 {
                 break;
             }
-            let mut a = Matrix4::<f64>::zeros();
-            let mut g = Vector4::<f64>::zeros();
+            // The normal equations J^T J + lambda I, -J^T r, summed row by row (the upper
+            // triangle, mirrored: the products are the same either way round).
+            let mut upper = [[0.0f64; 4]; 4];
+            let mut g = [0.0f64; 4];
             for row in &rows {
-                let j = Vector4::new(row.dp.x, row.dp.y, row.dz.x, row.dz.y);
-                a += j * j.transpose();
-                g += j * row.value;
+                let j = [row.dp.x, row.dp.y, row.dz.x, row.dz.y];
+                for (r, (sums, gr)) in upper.iter_mut().zip(&mut g).enumerate() {
+                    for c in r..4 {
+                        sums[c] += j[r] * j[c];
+                    }
+                    *gr += j[r] * row.value;
+                }
             }
-            for k in 0..4 {
-                a[(k, k)] += lambda;
-            }
-            let Some(step) = lu4::solve(a.transpose().data.0, (-g).data.0[0]) else {
+            let a = std::array::from_fn(|r| {
+                std::array::from_fn(|c| match c.cmp(&r) {
+                    std::cmp::Ordering::Less => upper[c][r],
+                    std::cmp::Ordering::Equal => upper[r][r] + lambda,
+                    std::cmp::Ordering::Greater => upper[r][c],
+                })
+            });
+            let Some(step) = lu4::solve(a, g.map(|v| -v)) else {
                 break;
             };
             let (np, nz) = (
