@@ -150,7 +150,7 @@ impl CSpace {
                     continue;
                 }
                 obstacles.push(match kept.as_deref_mut() {
-                    Some(k) => k.of(part_id, part, offset, shape, c, obstacle),
+                    Some(k) => k.get(part_id, part, offset, shape, c, obstacle).clone(),
                     None => CObstacle::of(part, offset, shape, c, obstacle),
                 });
             }

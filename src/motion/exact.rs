@@ -389,24 +389,8 @@ mod tests {
     use rand::{Rng, SeedableRng};
 
     use super::*;
-    use crate::geometry::Obstacle;
     use crate::motion::cspace::CObstacle;
-    use crate::motion::polygon::Polygon;
-
-    /// A C-obstacle: the box of center `c` and half extents `h`, rounded by `radius`.
-    fn box_obstacle(c: Vec2, h: Vec2, radius: f64, wall: usize) -> CObstacle {
-        let corners = [
-            c - h,
-            c + Vec2::new(h.x, -h.y),
-            c + h,
-            c + Vec2::new(-h.x, h.y),
-        ];
-        CObstacle {
-            core: Polygon::hull(&corners),
-            radius,
-            obstacle: Obstacle::Wall(wall),
-        }
-    }
+    use crate::motion::test_shapes::box_obstacle;
 
     /// The goal-side probe only ever says "no path" when the search from the start, run to
     /// exhaustion, says so too; and a path found is the one the search alone finds. Random

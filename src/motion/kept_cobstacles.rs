@@ -22,7 +22,7 @@ type Key = (Option<usize>, Obstacle, [u64; 2]);
 
 /// The C-obstacles built so far (see the module docs).
 ///
-/// Invariant: every call of [`KeptCObstacles::of`] on one value is about the same world, so a
+/// Invariant: every call of [`KeptCObstacles::get`] on one value is about the same world, so a
 /// part and an obstacle always name the same shapes.
 #[derive(Debug, Default)]
 pub struct KeptCObstacles {
@@ -37,19 +37,6 @@ impl KeptCObstacles {
 
     /// [`CObstacle::of`] for `part` (named `part_id`, as in [`Key`]), the one kept when it was
     /// asked for before: equal to it in every bit.
-    pub fn of(
-        &mut self,
-        part_id: Option<usize>,
-        part: &Convex,
-        offset: Vec2,
-        shape: &Convex,
-        at: Vec2,
-        obstacle: Obstacle,
-    ) -> CObstacle {
-        self.get(part_id, part, offset, shape, at, obstacle).clone()
-    }
-
-    /// [`KeptCObstacles::of`], lent rather than copied.
     pub fn get(
         &mut self,
         part_id: Option<usize>,
@@ -73,16 +60,9 @@ impl KeptCObstacles {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{Grasp, Mover, RoundedBox, World};
+    use crate::geometry::{Grasp, Mover, World};
     use crate::motion::cspace::CSpace;
-
-    /// A rounded box at `center` of `size`, turned by `angle` radians.
-    fn turned(center: [f64; 2], size: [f64; 2], radius: f64, angle: f64) -> RoundedBox {
-        RoundedBox {
-            angle,
-            ..RoundedBox::axis_aligned(center, size, radius)
-        }
-    }
+    use crate::motion::test_shapes::turned;
 
     /// Spaces built from kept C-obstacles are the spaces built afresh, bit for bit (their debug
     /// text prints every coordinate exactly), for the agent and for carries at two grasps, in

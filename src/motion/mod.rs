@@ -16,6 +16,8 @@ mod rrt;
 mod shortcut;
 mod space;
 mod spaces;
+#[cfg(test)]
+mod test_shapes;
 
 pub use cspace::{CObstacle, CSpace, PLAN_MARGIN};
 pub use exact::{ExactConfig, ExactOutcome, exact_path, exact_path_in};

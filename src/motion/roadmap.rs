@@ -456,6 +456,7 @@ fn corner_cones(v: &[Vec2]) -> Vec<(Vec2, Vec2, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::motion::test_shapes::box_obstacle;
 
     #[test]
     fn tangents_of_two_equal_circles() {
@@ -503,17 +504,7 @@ mod tests {
                 .map(|i| {
                     let c = Vec2::new(rng.random_range(-1.5..1.5), rng.random_range(-1.5..1.5));
                     let h = Vec2::new(rng.random_range(0.05..0.4), rng.random_range(0.05..0.4));
-                    let corners = [
-                        c - h,
-                        c + Vec2::new(h.x, -h.y),
-                        c + h,
-                        c + Vec2::new(-h.x, h.y),
-                    ];
-                    CObstacle {
-                        core: Polygon::hull(&corners),
-                        radius: rng.random_range(0.0..0.3),
-                        obstacle: crate::geometry::Obstacle::Wall(i),
-                    }
+                    box_obstacle(c, h, rng.random_range(0.0..0.3), i)
                 })
                 .collect();
             let cs = CSpace::from_obstacles(obstacles, [-1.6, 1.6, -1.6, 1.6]);
@@ -554,22 +545,10 @@ mod tests {
     /// supporting it, and they are every such tangent to the other circles.
     #[test]
     fn leaving_lists_every_supported_tangent_once() {
-        let corners = |c: Vec2, h: Vec2| {
-            Polygon::hull(&[
-                c - h,
-                c + Vec2::new(h.x, -h.y),
-                c + h,
-                c + Vec2::new(-h.x, h.y),
-            ])
-        };
         let obstacles = (0..3)
-            .map(|i| CObstacle {
-                core: corners(
-                    Vec2::new(i as f64 * 0.9 - 0.9, 0.2 * i as f64),
-                    Vec2::splat(0.2),
-                ),
-                radius: 0.1,
-                obstacle: crate::geometry::Obstacle::Wall(i),
+            .map(|i| {
+                let c = Vec2::new(i as f64 * 0.9 - 0.9, 0.2 * i as f64);
+                box_obstacle(c, Vec2::splat(0.2), 0.1, i)
             })
             .collect();
         let map = Roadmap::new(&CSpace::from_obstacles(obstacles, [-3.0, 3.0, -3.0, 3.0]));

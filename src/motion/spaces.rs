@@ -118,8 +118,9 @@ impl Spaces {
         s
     }
 
-    /// [`plan_in`] on the space of `mover` in `world` with the objects at `objects` ([`Spaces::of`]):
-    /// the same answer. For the exact planner, a straight motion that the space would take
+    /// [`plan_in`] on the space of `mover` in `world` with the objects at `objects`
+    /// ([`Spaces::of`]): the same answer. For the exact planner, a straight motion that the
+    /// space would take
     /// (both ends free, the segment within the roadmap's shrink of every C-obstacle; see
     /// [`Spaces::straight`]) is answered from the C-obstacles near the segment alone, so the
     /// space is built only for motions that need it (a space built already answers itself).
@@ -152,9 +153,10 @@ impl Spaces {
     /// Whether, on the space of `mover` among `objects`, the segment from `from` to `to`
     /// penetrates no C-obstacle beyond [`STRAIGHT`] ([`CSpace::segment_within`]): the exact
     /// planner's answer is then that segment (its ends are free, [`CSpace::is_free`] allowing
-    /// the deeper [`super::PLAN_MARGIN`]). Decided on the C-obstacles whose bounding disk comes within [`NEAR_SLACK`] of
-    /// the segment, by the space's own tests of one obstacle on the same pieces: a C-obstacle
-    /// farther away passes all of them, so the answer is the space's, without the others.
+    /// the deeper [`super::PLAN_MARGIN`]). Decided on the C-obstacles whose bounding disk
+    /// comes within [`NEAR_SLACK`] of the segment, by the space's own tests of one obstacle on
+    /// the same pieces: a C-obstacle farther away passes all of them, so the answer is the
+    /// space's, without the others.
     fn straight(
         &self,
         world: &World,
@@ -204,14 +206,7 @@ mod tests {
     use super::*;
     use crate::geometry::{Grasp, RoundedBox};
     use crate::motion::Space;
-
-    /// A rounded box at `center` of `size`, turned by `angle` radians.
-    fn turned(center: [f64; 2], size: [f64; 2], radius: f64, angle: f64) -> RoundedBox {
-        RoundedBox {
-            angle,
-            ..RoundedBox::axis_aligned(center, size, radius)
-        }
-    }
+    use crate::motion::test_shapes::turned;
 
     /// The kept spaces' planning answers every motion as a space built for it alone does, the
     /// straight motions answered without a space included: random turned rooms, the agent and
