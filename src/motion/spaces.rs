@@ -120,8 +120,7 @@ impl Spaces {
 
     /// [`plan_in`] on the space of `mover` in `world` with the objects at `objects`
     /// ([`Spaces::of`]): the same answer. For the exact planner, a straight motion that the
-    /// space would take
-    /// (both ends free, the segment within the roadmap's shrink of every C-obstacle; see
+    /// space would take (the segment within the roadmap's shrink of every C-obstacle; see
     /// [`Spaces::straight`]) is answered from the C-obstacles near the segment alone, so the
     /// space is built only for motions that need it (a space built already answers itself).
     #[allow(clippy::too_many_arguments)]
