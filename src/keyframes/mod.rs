@@ -309,23 +309,29 @@ impl<'a> Problem<'a> {
         let mut near = [Shortlist::default(), Shortlist::default()];
         self.rows(p, z, &mut rows, &mut near);
         let mut current = cost(&rows);
+        // J^T J (its upper triangle) and J^T r of `rows`, kept while a step is refused (the
+        // rows stay, only the damping grows).
+        let mut sums: Option<([[f64; 4]; 4], [f64; 4])> = None;
         for _ in 0..ITERATIONS {
             if current < 1e-14 {
                 break;
             }
             // The normal equations J^T J + lambda I, -J^T r, summed row by row (the upper
             // triangle, mirrored: the products are the same either way round).
-            let mut upper = [[0.0f64; 4]; 4];
-            let mut g = [0.0f64; 4];
-            for row in &rows {
-                let j = [row.dp.x, row.dp.y, row.dz.x, row.dz.y];
-                for (r, (sums, gr)) in upper.iter_mut().zip(&mut g).enumerate() {
-                    for c in r..4 {
-                        sums[c] += j[r] * j[c];
+            let (upper, g) = *sums.get_or_insert_with(|| {
+                let mut upper = [[0.0f64; 4]; 4];
+                let mut g = [0.0f64; 4];
+                for row in &rows {
+                    let j = [row.dp.x, row.dp.y, row.dz.x, row.dz.y];
+                    for (r, (sums, gr)) in upper.iter_mut().zip(&mut g).enumerate() {
+                        for c in r..4 {
+                            sums[c] += j[r] * j[c];
+                        }
+                        *gr += j[r] * row.value;
                     }
-                    *gr += j[r] * row.value;
                 }
-            }
+                (upper, g)
+            });
             let a = std::array::from_fn(|r| {
                 std::array::from_fn(|c| match c.cmp(&r) {
                     std::cmp::Ordering::Less => upper[c][r],
@@ -340,13 +346,21 @@ impl<'a> Problem<'a> {
                 p + Vec2::new(step[0], step[1]),
                 z + Vec2::new(step[2], step[3]),
             );
-            self.rows(np, nz, &mut trial, &mut near);
-            let new_cost = cost(&trial);
+            // A step too small to move the iterate leaves its cost as it is (the rows at the same
+            // bits are the same), so it is refused without evaluating them again.
+            let bits = |v: Vec2| [v.x.to_bits(), v.y.to_bits()];
+            let new_cost = if bits(np) == bits(p) && bits(nz) == bits(z) {
+                current
+            } else {
+                self.rows(np, nz, &mut trial, &mut near);
+                cost(&trial)
+            };
             if new_cost < current {
                 p = np;
                 z = nz;
                 current = new_cost;
                 std::mem::swap(&mut rows, &mut trial);
+                sums = None;
                 lambda = (lambda * 0.3).max(1e-9);
             } else {
                 lambda *= 10.0;
