@@ -17,7 +17,7 @@ use super::cspace::{CSpace, pieces};
 use super::kept_cobstacles::KeptCObstacles;
 use super::space::Space;
 use super::{MotionConfig, MotionFailure, Planner, STRAIGHT, plan_in};
-use crate::geometry::{Mover, Vec2, World};
+use crate::geometry::{Mover, Vec2, World, nearest_on_segment};
 use crate::stop::Stop;
 
 /// Slack of the test for C-obstacles that can be near a straight motion, meters: far above
@@ -175,7 +175,7 @@ impl Spaces {
             for (obstacle, shape, at) in world.obstacles(objects, mover) {
                 let reach = shape.bounding_radius() + part.bounding_radius() + NEAR_SLACK;
                 let center = at - offset;
-                if nearest_on(center, from, to).distance_squared(center) > reach * reach {
+                if nearest_on_segment(center, from, to).distance_squared(center) > reach * reach {
                     continue;
                 }
                 let o = kept.get(part_id, part, offset, shape, at, obstacle);
@@ -186,16 +186,6 @@ impl Spaces {
         }
         true
     }
-}
-
-/// The point of the segment `a`-`b` nearest to `p`.
-fn nearest_on(p: Vec2, a: Vec2, b: Vec2) -> Vec2 {
-    let d = b - a;
-    let l = d.length_squared();
-    if l <= 0.0 {
-        return a;
-    }
-    a + d * ((p - a).dot(d) / l).clamp(0.0, 1.0)
 }
 
 #[cfg(test)]
