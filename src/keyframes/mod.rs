@@ -323,9 +323,9 @@ impl<'a> Problem<'a> {
                 let mut g = [0.0f64; 4];
                 for row in &rows {
                     let j = [row.dp.x, row.dp.y, row.dz.x, row.dz.y];
-                    for (r, (sums, gr)) in upper.iter_mut().zip(&mut g).enumerate() {
+                    for (r, (sum_r, gr)) in upper.iter_mut().zip(&mut g).enumerate() {
                         for c in r..4 {
-                            sums[c] += j[r] * j[c];
+                            sum_r[c] += j[r] * j[c];
                         }
                         *gr += j[r] * row.value;
                     }

@@ -200,7 +200,9 @@ pub fn tangent(a: &Circle, sa: f64, b: &Circle, sb: f64) -> Option<(Vec2, Vec2, 
 
 /// A tangent that leaves a corner circle with a side and arrives at another corner circle
 /// with `side`, both cones supporting it: an edge of the tangent graph, fixed by the roadmap
-/// alone (the exact planner's expansions of one circle and side, in every query).
+/// alone (the exact planner's expansions of one circle and side, in every query). The planner
+/// also builds its tangents from a query's start and to its goal as values of this type, for
+/// that query alone.
 #[derive(Debug)]
 pub struct Leaving {
     /// Index of the circle it arrives at.
