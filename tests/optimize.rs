@@ -361,6 +361,21 @@ fn a_box_set_aside_where_the_cube_stood_is_set_aside_elsewhere_and_the_cube_stay
 }
 
 #[test]
+fn a_cube_set_aside_twice_is_set_aside_once_where_it_can_still_be_pushed() {
+    // Three rows with the cube in front of the first gap: it must go aside, and the goal is as
+    // small as the cube, so only a push from below puts it there. A plan that set it aside too
+    // low for the agent to get below it pulls it through the gaps and regrasps it in the goal
+    // room (6 pick-places). The make-way pass sets it aside once, where the push still works:
+    // the minimum of 5. At seed 6 three draws of the new place found none that works.
+    let p = load("three-rows");
+    for seed in [2, 6] {
+        let (raw, o) = solve_and_optimize(&p, seed);
+        assert_no_worse(&p, &raw, &o);
+        assert_eq!(o.optimized.carries, 5, "seed {seed}: {o:?}");
+    }
+}
+
+#[test]
 fn a_seed_reproduces_the_optimized_plan() {
     let p = load("wall-regrasp");
     let (raw_a, a) = solve_and_optimize(&p, 1);

@@ -21,6 +21,13 @@ use crate::keyframes::Place;
 const RUNS: usize = 2;
 /// New places drawn per kind of place for one run (each a realisation of the rest of the plan).
 const DRAWS: usize = 3;
+/// The same, where the run moves the dropped carry's own object: the object then goes once to
+/// a new place and is next picked from there, so the new place must also leave a grasp for that
+/// carry (in a room behind rows of boxes: the cube set aside where the agent can still get
+/// below it to push it through the gaps). Such places are a small part of the square, and the
+/// carries between are realised again for each one; on the project's three-rows puzzles 3
+/// draws found them in 7 and 5 of 10 seeds, 20 in 10 and 9 (docs/planner.md).
+const SAME_OBJECT_DRAWS: usize = 20;
 /// Salt of the fingerprints this pass records, apart from the other passes'.
 const SALT: u64 = 0x6d61_6b65_7761_7900;
 
@@ -130,7 +137,12 @@ fn make_way_for(opt: &mut Optimizer<'_>, k: usize) -> bool {
                     (k, steps)
                 };
                 // Each realisation draws the new place afresh (the keyframe program).
-                for _ in 0..DRAWS {
+                let draws = if o == opt.best.steps[k].grasp.object {
+                    SAME_OBJECT_DRAWS
+                } else {
+                    DRAWS
+                };
+                for _ in 0..draws {
                     if opt.late() {
                         return false;
                     }
