@@ -376,6 +376,21 @@ fn a_cube_set_aside_twice_is_set_aside_once_where_it_can_still_be_pushed() {
 }
 
 #[test]
+fn a_bar_pushed_against_the_wall_lets_the_agent_pass_its_end() {
+    // Four blocks at this seed: the plan pushes the upper bar off its place, carries the right
+    // bar into the agent's corner, and must then carry the upper bar again, for the agent to
+    // get out (4 pick-places). Pushed up against the west wall instead (an extreme place of its
+    // free set: the passage past its end is then just the agent's width) and with the right
+    // bar carried anywhere else, one carry of it suffices: the baseline's 3.
+    let Some(p) = common::benchmark("puzzles/p4-four-blocks.g") else {
+        return;
+    };
+    let (raw, o) = solve_and_optimize(&p, 4590274969586217793);
+    assert_no_worse(&p, &raw, &o);
+    assert_eq!(o.optimized.carries, 3, "{o:?}");
+}
+
+#[test]
 fn a_seed_reproduces_the_optimized_plan() {
     let p = load("wall-regrasp");
     let (raw_a, a) = solve_and_optimize(&p, 1);

@@ -8,10 +8,13 @@
 //! and moving the box elsewhere alone saves nothing, so neither greedy pass takes a step. This
 //! pass takes both at once: the run of carries that set the object aside becomes one carry to
 //! a new place (anywhere in a square around each place the run left it, or anywhere in the
-//! puzzle's bounds, as the keyframe program finds them), and the later carry goes.
+//! puzzle's bounds, as the keyframe program finds them), and the later carry goes. Where the
+//! run moves the later carry's own object, the new place may have to be thin (the object
+//! touching a wall so that the agent passes its other end), so the extreme places of the
+//! object's free sets are tried too, with the carries between free to end anywhere.
 
 use super::Optimizer;
-use super::free_places::square;
+use super::free_places::{by_pick, pick_place, square};
 use super::passes::NEXT_SQUARE;
 use super::relocate::fingerprint;
 use super::skeleton::{Realised, Step};
@@ -28,6 +31,8 @@ const DRAWS: usize = 3;
 /// carries between are realised again for each one; on the project's three-rows puzzles 3
 /// draws found them in 7 and 5 of 10 seeds, 20 in 10 and 9 (docs/planner.md).
 const SAME_OBJECT_DRAWS: usize = 20;
+/// Carries to extreme places tried for one run, at most (see [`to_extreme_places`]).
+const EXTREME_CARRIES: usize = 16;
 /// Salt of the fingerprints this pass records, apart from the other passes'.
 const SALT: u64 = 0x6d61_6b65_7761_7900;
 
@@ -149,6 +154,74 @@ fn make_way_for(opt: &mut Optimizer<'_>, k: usize) -> bool {
                     if opt.try_after(from, &steps) {
                         return true;
                     }
+                }
+            }
+        }
+        if o == opt.best.steps[k].grasp.object
+            && j < k
+            && to_extreme_places(opt, i, j, k, &skeleton, side)
+        {
+            return true;
+        }
+    }
+    false
+}
+
+/// Carry `k` of the best plan dropped while the run of carries `i..=j` (`j < k`) of the same
+/// object becomes one carry to an extreme place of the object's free sets in the square of
+/// side `side` around where the run found it ([`by_pick`], the nearest picks first, at most
+/// [`EXTREME_CARRIES`] that plan). Where the object must leave a passage exactly the agent's
+/// width (a bar in Four blocks pushed against the wall so that the agent passes its end), the
+/// keyframe program's draws hardly ever find the place, and the free sets have it as a vertex.
+/// The carries between are realised with their places first; then, [`DRAWS`] times, those
+/// of other objects than the goal object with any grasp to anywhere in the puzzle's bounds:
+/// where the object now stands, the place an obstacle went to may shut the agent in. Whether
+/// one was taken.
+fn to_extreme_places(
+    opt: &mut Optimizer<'_>,
+    i: usize,
+    j: usize,
+    k: usize,
+    skeleton: &[Step],
+    side: f64,
+) -> bool {
+    let o = opt.best.steps[i].grasp.object;
+    let state = opt.best.states[i].clone();
+    let mut steps = skeleton[j + 1..k].to_vec();
+    steps.extend_from_slice(&skeleton[k + 1..]);
+    let goal = opt.task.goal_object();
+    let mut anywhere = steps.clone();
+    for s in anywhere.iter_mut().take(k - j - 1) {
+        if s.object != goal {
+            *s = Step {
+                object: s.object,
+                place: Place::Anywhere(opt.task.bounds()),
+                grasp: None,
+            };
+        }
+    }
+    let mut planned = 0;
+    for f in by_pick(opt, &state, o, square(state.objects[o], side)) {
+        if planned == EXTREME_CARRIES || opt.late() {
+            break;
+        }
+        let Some((carry, after)) = pick_place(opt, &state, &f) else {
+            continue;
+        };
+        planned += 1;
+        let mut prefix = opt.best.prefix(i);
+        prefix.steps.push(carry);
+        prefix.states.push(after);
+        if opt.try_after_from(prefix.clone(), &steps) {
+            return true;
+        }
+        if k > j + 1 {
+            for _ in 0..DRAWS {
+                if opt.late() {
+                    return false;
+                }
+                if opt.try_after_from(prefix.clone(), &anywhere) {
+                    return true;
                 }
             }
         }
