@@ -6,6 +6,7 @@
 
 mod core_distance;
 mod outline;
+mod pair_bound;
 mod rounded_box;
 mod segment;
 mod shape;
@@ -13,6 +14,7 @@ mod sweep;
 mod world;
 
 pub use outline::{Piece, rounded_outline};
+pub use pair_bound::PairBound;
 pub use rounded_box::{RoundedBox, rotated_aabb};
 pub use segment::{nearest_on_segment, point_segment_distance, point_segment_distance_sq};
 pub use shape::{Convex, SignedDistance};

@@ -21,7 +21,7 @@ use shortlist::Shortlist;
 
 use rand::Rng;
 
-use crate::geometry::{Convex, Grasp, Mover, Vec2, World};
+use crate::geometry::{Convex, Grasp, Mover, PairBound, Vec2, World};
 use crate::puzzle::GoalRegion;
 use crate::state::State;
 use crate::stop::Stop;
@@ -69,6 +69,19 @@ pub struct Keyframes {
     pub object_at: Vec2,
 }
 
+/// Grasp offsets and places closer than this (meters) make two keyframes the same carry: many
+/// initialisations of the program converge to one solution, a few rounding apart.
+pub const SAME_KEYFRAMES: f64 = 0.01;
+
+impl Keyframes {
+    /// Whether `self` and `other` are different carries: their grasp offsets or their places
+    /// differ by more than [`SAME_KEYFRAMES`].
+    pub fn differs_from(&self, other: &Keyframes) -> bool {
+        (self.grasp.offset - other.grasp.offset).length() > SAME_KEYFRAMES
+            || (self.object_at - other.object_at).length() > SAME_KEYFRAMES
+    }
+}
+
 /// Counts of a keyframe search.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct KeyframeStats {
@@ -83,46 +96,13 @@ struct Row {
     dz: Vec2,
 }
 
-/// The bounds of [`Convex::distance_lower_bound`] between one obstacle and one moving shape
-/// (the agent or the object), with the sums of their bounding radii and of their bounding
-/// boxes' half extents taken once: the program evaluates them at every iterate.
-#[derive(Debug, Clone, Copy)]
-struct Bound {
-    /// Bounding radii summed, plus [`AIM`], meters.
-    disks: f64,
-    /// Axis-aligned half extents summed, meters.
-    boxes: Vec2,
-}
-
-impl Bound {
-    fn new(mover: &Convex, obstacle: &Convex) -> Self {
-        Self {
-            disks: mover.bounding_radius() + obstacle.bounding_radius() + AIM,
-            boxes: mover.aabb_half_extents() + obstacle.aabb_half_extents(),
-        }
-    }
-
-    /// Whether the mover's center at `p` may be within [`AIM`] of the obstacle's at `at`: the
-    /// lower bound of [`Convex::distance_lower_bound`] is below it (the box bound counts only
-    /// when the boxes are apart, as there).
-    fn near(&self, p: Vec2, at: Vec2) -> bool {
-        let d = p - at;
-        let gap = d.abs() - self.boxes;
-        let boxes = gap.x.max(gap.y);
-        if boxes >= AIM {
-            return false;
-        }
-        d.length_squared() < self.disks * self.disks
-    }
-}
-
 /// An obstacle that can give a row: its shape, position and bounds against the agent and
 /// against the object.
 struct Near<'a> {
     shape: &'a Convex,
     at: Vec2,
-    agent: Bound,
-    object: Bound,
+    agent: PairBound,
+    object: PairBound,
 }
 
 struct Problem<'a> {
@@ -166,8 +146,8 @@ impl<'a> Problem<'a> {
             let near = || Near {
                 shape: o,
                 at,
-                agent: Bound::new(agent, o),
-                object: Bound::new(shape, o),
+                agent: PairBound::new(agent, o),
+                object: PairBound::new(shape, o),
             };
             if (at - c).length() < r + d {
                 pick_near.push(near());
@@ -212,7 +192,7 @@ impl<'a> Problem<'a> {
         // Bounds apart by more than the aim cannot give an active row.
         for &i in near[0].around(&self.pick_near, p, None) {
             let n = &self.pick_near[i as usize];
-            if !n.agent.near(p, n.at) {
+            if !n.agent.below(p - n.at, AIM) {
                 continue;
             }
             let sd = agent.distance(p, n.shape, n.at);
@@ -229,7 +209,7 @@ impl<'a> Problem<'a> {
         let z_free = !matches!(self.place, Place::At(_));
         for &i in near[1].around(&self.place_near, q, z_free.then_some(z)) {
             let n = &self.place_near[i as usize];
-            let sd = if n.agent.near(q, n.at) {
+            let sd = if n.agent.below(q - n.at, AIM) {
                 agent.distance(q, n.shape, n.at)
             } else {
                 crate::geometry::SignedDistance {
@@ -245,7 +225,7 @@ impl<'a> Problem<'a> {
                     dz,
                 });
             }
-            if z_free && n.object.near(z, n.at) {
+            if z_free && n.object.below(z - n.at, AIM) {
                 let so = self.object_shape().distance(z, n.shape, n.at);
                 if so.distance < AIM {
                     rows.push(Row {

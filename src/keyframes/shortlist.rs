@@ -2,40 +2,30 @@
 //! iterates move little from one to the next, so the bounds of every nearby obstacle need not be
 //! evaluated at each.
 
-use super::{AIM, Bound, Near};
+use super::{AIM, Near};
 use crate::geometry::Vec2;
 
 /// How far (meters) an iterate may move from the anchor before the shortlist is taken again.
 const MARGIN: f64 = 0.05;
 /// Slack for rounding on top of [`MARGIN`] in the widened bounds, meters.
 const ROUNDING: f64 = 1e-9;
+/// The margin of the widened bounds, meters: an obstacle whose bound passes [`AIM`] for a mover
+/// within [`MARGIN`] of a point passes this at the point.
+const WIDENED: f64 = AIM + (MARGIN + ROUNDING);
 
-/// The indices of a list of [`Near`] obstacles whose bounds can pass [`Bound::near`] for a
-/// mover anywhere within [`MARGIN`] of the anchors; in the list's order.
+/// The indices of a list of [`Near`] obstacles whose bounds can pass
+/// [`crate::geometry::PairBound::below`] with [`AIM`] for a mover anywhere within [`MARGIN`] of
+/// the anchors; in the list's order.
 ///
 /// Invariant: for every point within [`MARGIN`] of the anchor, an obstacle left out fails
-/// [`Bound::near`] there (so the rows computed over the shortlist equal those over the list).
+/// [`crate::geometry::PairBound::below`] with [`AIM`] there (so the rows computed over the
+/// shortlist equal those over the list).
 #[derive(Debug, Default)]
 pub(super) struct Shortlist {
     /// The anchors: the agent's position and the object's (for the place's list, whose object
     /// bounds count too; unused for the pick's).
     anchor: Option<(Vec2, Vec2)>,
     items: Vec<u32>,
-}
-
-impl Bound {
-    /// [`Bound::near`] for every mover position within [`MARGIN`] of `p`: true whenever it is
-    /// true somewhere in that disk.
-    fn near_around(&self, p: Vec2, at: Vec2) -> bool {
-        let m = MARGIN + ROUNDING;
-        let d = p - at;
-        let gap = d.abs() - self.boxes;
-        if gap.x.max(gap.y) >= AIM + m {
-            return false;
-        }
-        let r = self.disks + m;
-        d.length_squared() < r * r
-    }
 }
 
 impl Shortlist {
@@ -54,8 +44,8 @@ impl Shortlist {
                 list.iter()
                     .enumerate()
                     .filter(|(_, n)| {
-                        n.agent.near_around(p, n.at)
-                            || (object.is_some() && n.object.near_around(z, n.at))
+                        n.agent.below(p - n.at, WIDENED)
+                            || (object.is_some() && n.object.below(z - n.at, WIDENED))
                     })
                     .map(|(i, _)| i as u32),
             );
@@ -70,7 +60,7 @@ mod tests {
     use rand::{Rng, SeedableRng};
 
     use super::*;
-    use crate::geometry::Convex;
+    use crate::geometry::{Convex, PairBound};
 
     /// Every obstacle whose bounds pass at a point within [`MARGIN`] of the anchors is on the
     /// shortlist, and a point farther away takes a new one: random segments and disks about a
@@ -95,8 +85,8 @@ mod tests {
             .map(|shape| Near {
                 shape,
                 at: Vec2::new(rng.random_range(-2.0..2.0), rng.random_range(-2.0..2.0)),
-                agent: Bound::new(&agent, shape),
-                object: Bound::new(&object, shape),
+                agent: PairBound::new(&agent, shape),
+                object: PairBound::new(&object, shape),
             })
             .collect();
         let (mut passed, mut left_out) = (0, 0);
@@ -112,7 +102,7 @@ mod tests {
                 let (p, z) = (p0 + step, z0 - step);
                 assert_eq!(short.around(&list, p, Some(z)), &first[..]);
                 for (i, n) in list.iter().enumerate() {
-                    if n.agent.near(p, n.at) || n.object.near(z, n.at) {
+                    if n.agent.below(p - n.at, AIM) || n.object.below(z - n.at, AIM) {
                         assert!(first.contains(&(i as u32)));
                         passed += 1;
                     }
