@@ -180,10 +180,7 @@ pub fn sub_solve_in<R: Rng>(
         if distinct.len() == cfg.max_grasps {
             return true;
         }
-        let new = distinct.iter().all(|d| {
-            (d.grasp.offset - k.grasp.offset).length() > 0.01
-                || (d.object_at - k.object_at).length() > 0.01
-        });
+        let new = distinct.iter().all(|d| d.differs_from(&k));
         if !new {
             return false;
         }

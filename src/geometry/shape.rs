@@ -170,10 +170,7 @@ impl Convex {
     /// (meters), from bounding disks and, when they are apart, axis-aligned bounding boxes; no
     /// distance query. The signed distance is at least this.
     pub fn distance_lower_bound(&self, at: Vec2, other: &Convex, other_at: Vec2) -> f64 {
-        let disks = (at - other_at).length() - self.bounding_radius() - other.bounding_radius();
-        let gap = (at - other_at).abs() - self.aabb_half_extents() - other.aabb_half_extents();
-        let boxes = gap.x.max(gap.y);
-        if boxes > 0.0 { disks.max(boxes) } else { disks }
+        super::PairBound::new(self, other).lower_bound(at - other_at)
     }
 
     fn pose(&self, at: Vec2) -> Pose {
@@ -255,28 +252,25 @@ impl Convex {
     /// Signed distance between `self` placed at `a_at` and `other` placed at `b_at`.
     pub fn distance(&self, a_at: Vec2, other: &Convex, b_at: Vec2) -> SignedDistance {
         let inflate = self.radius + other.radius;
-        let core = match (self.core_shape(), other.core_shape()) {
-            (None, None) => {
+        let core = match (&self.core, &other.core) {
+            (Core::Point, Core::Point) => {
                 let (d, n) = signed_from_delta(a_at - b_at, 0.0);
                 SignedDistance {
                     distance: d,
                     normal: n,
                 }
             }
-            (None, Some(_)) => other.point_distance_inflated(b_at, a_at, 0.0),
-            (Some(_), None) => {
+            (Core::Point, _) => other.point_distance_inflated(b_at, a_at, 0.0),
+            (_, Core::Point) => {
                 let sd = self.point_distance_inflated(a_at, b_at, 0.0);
                 SignedDistance {
                     distance: sd.distance,
                     normal: -sd.normal,
                 }
             }
-            (Some(_), Some(_)) => {
-                let (distance, normal) = match (self.placed_core(a_at), other.placed_core(b_at)) {
-                    (Some(a), Some(b)) => core_distance(&a, &b),
-                    // Both cores are segments or boxes here.
-                    _ => signed_from_delta(a_at - b_at, 0.0),
-                };
+            _ => {
+                let (distance, normal) =
+                    core_distance(&self.placed_core(a_at), &other.placed_core(b_at));
                 SignedDistance { distance, normal }
             }
         };
@@ -293,15 +287,13 @@ impl Convex {
         Vec2::new(r.x * v.x - r.y * v.y, r.y * v.x + r.x * v.y)
     }
 
-    /// The sharp core placed at `at` in the world; `None` for a point core.
-    fn placed_core(&self, at: Vec2) -> Option<CorePolygon> {
+    /// The sharp core placed at `at` in the world (a point core as the segment from `at` to
+    /// itself; [`Convex::distance`] handles point cores before it needs one).
+    fn placed_core(&self, at: Vec2) -> CorePolygon {
         match &self.core {
-            Core::Point => None,
-            Core::Segment(s) => Some(CorePolygon::segment(
-                at + self.turn(s.a),
-                at + self.turn(s.b),
-            )),
-            Core::Cuboid(c) => Some(CorePolygon::oriented(at, self.rot, c.half_extents)),
+            Core::Point => CorePolygon::segment(at, at),
+            Core::Segment(s) => CorePolygon::segment(at + self.turn(s.a), at + self.turn(s.b)),
+            Core::Cuboid(c) => CorePolygon::oriented(at, self.rot, c.half_extents),
         }
     }
 

@@ -189,10 +189,7 @@ fn distinct_keyframes(
     let state = opt.best.states[k].clone();
     let object = opt.best.steps[k].grasp.object;
     for f in keyframes_for(opt, &state, object, place) {
-        if into.iter().all(|d| {
-            (d.grasp.offset - f.grasp.offset).length() > 0.01
-                || (d.object_at - f.object_at).length() > 0.01
-        }) {
+        if into.iter().all(|d| d.differs_from(&f)) {
             into.push(f);
         }
     }
