@@ -166,3 +166,34 @@ fn a_goal_behind_three_plugged_rows_is_reached_by_clearing_them() {
         );
     }
 }
+
+#[test]
+fn an_agent_boxed_in_by_the_one_object_it_reaches_is_not_given_up_after_two_visits() {
+    // A generated maze (seed 2, scene 9, three obstacles on the route): the agent's room opens
+    // through one cell, which the first obstacle plugs; the agent can only pull it up into the
+    // room, into a strip about 0.2 m deep where the pull still sets it down. At this search
+    // seed the random subgoals of the first six expansions miss that strip, and the paper's
+    // rule (every configuration tried twice) ended the search after 3 configurations and
+    // 0.07 s. A tree that small is expanded again, and the search solves the puzzle.
+    use subgoal::pcg::{GenConfig, Placement, generate};
+    use subgoal::search::MAX_VISITS;
+    let cfg = GenConfig {
+        obstacles: 3,
+        placement: Placement::Route,
+        ..GenConfig::default()
+    };
+    let p = generate(2, 9, "pcg-2-r3-009", &cfg)
+        .expect("generates")
+        .puzzle;
+    let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 10530472706928867506);
+    let status = s
+        .run(Some(Instant::now() + Duration::from_secs(60)), |_| {})
+        .clone();
+    let Status::Solved(plan) = status else {
+        panic!("not solved: {status:?}")
+    };
+    validate(&p, &plan).expect("the plan is valid");
+    // Some configuration was expanded more often than the paper's rule allows.
+    let most = s.nodes().iter().map(|n| n.visits).max().unwrap_or(0);
+    assert!(most > MAX_VISITS, "at most {most} visits");
+}

@@ -95,7 +95,8 @@ pub enum SearchEvent {
     Solved { node: usize, plan: Plan },
     /// A plan was found but failed the validator: a bug; the search goes on without it.
     InvalidPlan { node: usize, reason: String },
-    /// Every configuration was tried twice: no plan.
+    /// Every configuration was tried twice (in a tree of fewer than
+    /// [`super::SMALL_TREE`], [`super::SMALL_TREE_VISITS`] times): no plan.
     Exhausted,
     /// The list L reached its cap of `configurations` (`SearchConfig::max_configurations`):
     /// the search stops, unsolved.
@@ -169,7 +170,9 @@ impl SearchEvent {
             SearchEvent::InvalidPlan { node, reason } => {
                 format!("x{node}: BUG: the plan found is invalid: {reason}")
             }
-            SearchEvent::Exhausted => "every configuration was tried twice".to_string(),
+            SearchEvent::Exhausted => {
+                "every configuration was tried as often as it may be".to_string()
+            }
             SearchEvent::Capped { configurations } => {
                 format!("stopped at the cap of {configurations} configurations")
             }

@@ -43,8 +43,20 @@ use context::Context;
 use progress::Routes;
 use tree::Tree;
 
-/// How many times a configuration may be expanded.
+/// How many times a configuration may be expanded: the paper's rule, a configuration is
+/// expanded twice only after all others were tried once, and the search stops when every one
+/// was tried twice.
 pub const MAX_VISITS: u32 = 2;
+/// A tree of fewer configurations than this is not given up when every one was tried
+/// [`MAX_VISITS`] times: its configurations are expanded again, the least tried first, up to
+/// [`SMALL_TREE_VISITS`] times each. Each expansion draws new random subgoals, and a tree this
+/// small means the draws so far missed the few places that open the way: an agent boxed in
+/// by the one object it can reach, which only a pull into a thin strip of its own room moves
+/// out of the way, can exhaust the paper's two visits of three configurations in 0.07 s of a
+/// 60 s budget. A larger tree is left to the paper's rule.
+pub const SMALL_TREE: usize = 16;
+/// Expansions of a configuration at most in a tree of fewer than [`SMALL_TREE`] (see there).
+pub const SMALL_TREE_VISITS: u32 = 16;
 /// Offsets of the goal object's nudge subgoals along each of its axes, meters (a 7 x 7 grid).
 pub const NUDGE_STEPS: [f64; 7] = [-0.1, -0.05, -0.025, 0.0, 0.025, 0.05, 0.1];
 /// Offsets of every other object's nudge subgoals, along one of its axes at a time, meters.
@@ -76,7 +88,8 @@ pub enum Status {
     Running,
     /// Solved, with the validated plan.
     Solved(Plan),
-    /// Every configuration was tried twice (or the baseline used its restarts).
+    /// Every configuration was tried twice (in a tree of fewer than [`SMALL_TREE`],
+    /// [`SMALL_TREE_VISITS`] times), or the baseline used its restarts.
     Exhausted,
     /// The list L reached `SearchConfig::max_configurations` before a plan was found.
     Capped,

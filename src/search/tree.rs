@@ -6,7 +6,7 @@ use rand::Rng;
 use rand::seq::IndexedRandom;
 
 use super::reject::{MAX_SIMILAR, similarity_key};
-use super::{MAX_VISITS, Node};
+use super::{MAX_VISITS, Node, SMALL_TREE, SMALL_TREE_VISITS};
 use crate::state::State;
 use crate::subproblem::PickPlace;
 
@@ -35,15 +35,20 @@ impl Tree {
             >= MAX_SIMILAR
     }
 
-    /// `select_node`: among the configurations tried least often (and fewer than twice), the
-    /// best scoring (Prio; ties to the better [`super::Progress`], then to the older) or a
+    /// `select_node`: among the configurations tried least often (and fewer than twice, or than
+    /// [`SMALL_TREE_VISITS`] times in a tree of fewer than [`SMALL_TREE`]), the best scoring (Prio; ties to the better [`super::Progress`], then to the older) or a
     /// random one.
     pub fn select(&self, prio: bool, rng: &mut impl Rng) -> Option<usize> {
+        let cap = if self.nodes.len() < SMALL_TREE {
+            SMALL_TREE_VISITS
+        } else {
+            MAX_VISITS
+        };
         let least = self
             .nodes
             .iter()
             .map(|n| n.visits)
-            .filter(|v| *v < MAX_VISITS)
+            .filter(|v| *v < cap)
             .min()?;
         let open: Vec<usize> = (0..self.nodes.len())
             .filter(|&i| self.nodes[i].visits == least)
@@ -75,5 +80,60 @@ impl Tree {
         }
         steps.reverse();
         steps
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::SeedableRng;
+
+    use super::*;
+    use crate::geometry::Vec2;
+
+    /// A tree of `n` configurations, each expanded `visits` times.
+    fn tree(n: usize, visits: u32) -> Tree {
+        let node = Node {
+            state: State {
+                agent: Vec2::ZERO,
+                objects: vec![Vec2::X],
+            },
+            parent: None,
+            score: 0.0,
+            progress: None,
+            visits,
+            hum_next: 0,
+        };
+        Tree {
+            nodes: vec![node; n],
+            similar: HashMap::new(),
+        }
+    }
+
+    /// The paper's rule ends a tree whose configurations were all tried twice; a tree of fewer
+    /// than `SMALL_TREE` goes on until each was tried `SMALL_TREE_VISITS` times, the least
+    /// tried first.
+    #[test]
+    fn a_small_tree_is_tried_again_and_a_large_one_ends_at_two_visits() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        for prio in [false, true] {
+            assert_eq!(tree(SMALL_TREE, MAX_VISITS).select(prio, &mut rng), None);
+            assert!(
+                tree(SMALL_TREE - 1, MAX_VISITS)
+                    .select(prio, &mut rng)
+                    .is_some()
+            );
+            assert_eq!(
+                tree(SMALL_TREE - 1, SMALL_TREE_VISITS).select(prio, &mut rng),
+                None
+            );
+            let mut t = tree(3, MAX_VISITS);
+            t.nodes[1].visits = MAX_VISITS + 1;
+            let picked = t.select(prio, &mut rng).expect("one is open");
+            assert_ne!(picked, 1, "the least tried go first");
+            // Before every configuration was tried twice, the rule is the paper's.
+            let mut t = tree(SMALL_TREE + 4, MAX_VISITS);
+            t.nodes[7].visits = 1;
+            assert_eq!(t.select(prio, &mut rng), Some(7));
+        }
     }
 }
