@@ -58,6 +58,14 @@ fn assert_no_worse(puzzle: &Puzzle, raw: &Plan, o: &Optimized) {
     assert!(o.optimized.length <= o.raw.length + 1e-6, "{o:?}");
 }
 
+/// The pick-places of the optimized plan for `puzzle` at `seed` ([`solve_and_optimize`]),
+/// after [`assert_no_worse`].
+fn optimized_carries(puzzle: &Puzzle, seed: u64) -> usize {
+    let (raw, o) = solve_and_optimize(puzzle, seed);
+    assert_no_worse(puzzle, &raw, &o);
+    o.optimized.carries
+}
+
 /// The optimizer's results on the search's plan for `puzzle` at `seed` with one pass off and on
 /// (`switch` turns it off or on in the search's settings), each checked by [`assert_no_worse`].
 fn off_and_on(
@@ -294,9 +302,8 @@ fn needed_regrasps_stay() {
     // carries along one does not fit the next).
     let p = load("z-corridor");
     for seed in [0, 1] {
-        let (raw, o) = solve_and_optimize(&p, seed);
-        assert_no_worse(&p, &raw, &o);
-        assert!(o.optimized.carries >= 3, "{o:?}");
+        let carries = optimized_carries(&p, seed);
+        assert!(carries >= 3, "seed {seed}: {carries}");
     }
 }
 
@@ -320,10 +327,7 @@ fn turned_z_corridors_take_their_minimum_of_three_pick_places() {
     // The Z corridor turned by 22 and -37 degrees and moved off the origin: one carry per
     // corridor still suffices, and fewer cannot pass the corridors' corners.
     for name in ["z-corridor-22", "z-corridor-37"] {
-        let p = load(name);
-        let (raw, o) = solve_and_optimize(&p, 1);
-        assert_no_worse(&p, &raw, &o);
-        assert_eq!(o.optimized.carries, 3, "{name}: {o:?}");
+        assert_eq!(optimized_carries(&load(name), 1), 3, "{name}");
     }
 }
 
@@ -334,9 +338,7 @@ fn three_rows_of_plugged_gaps_take_their_minimum_of_four_pick_places() {
     for name in ["three-rows-open", "three-rows-open-25"] {
         let p = load(name);
         for seed in [1, 2] {
-            let (raw, o) = solve_and_optimize(&p, seed);
-            assert_no_worse(&p, &raw, &o);
-            assert_eq!(o.optimized.carries, 4, "{name} at seed {seed}: {o:?}");
+            assert_eq!(optimized_carries(&p, seed), 4, "{name} at seed {seed}");
         }
     }
 }
@@ -362,16 +364,16 @@ fn a_box_set_aside_where_the_cube_stood_is_set_aside_elsewhere_and_the_cube_stay
 
 #[test]
 fn a_cube_set_aside_twice_is_set_aside_once_where_it_can_still_be_pushed() {
-    // Three rows with the cube in front of the first gap: it must go aside, and the goal is as
-    // small as the cube, so only a push from below puts it there. A plan that set it aside too
-    // low for the agent to get below it pulls it through the gaps and regrasps it in the goal
-    // room (6 pick-places). The make-way pass sets it aside once, where the push still works:
-    // the minimum of 5. At seed 6 three draws of the new place found none that works.
+    // Three rows with the cube in front of the first gap: it must go aside. The goal lies
+    // against the north wall, where a cube pulled through the last gap (the agent ahead of it)
+    // cannot get before the agent meets the wall, so only a push from below puts it there. A
+    // plan that set the cube aside too low for the agent to get below it pulls it through the
+    // gaps and regrasps it in the goal room (6 pick-places). The make-way pass sets it aside
+    // once, where the push still works: the minimum of 5. At seed 6 three draws of the new
+    // place found none that works.
     let p = load("three-rows");
     for seed in [2, 6] {
-        let (raw, o) = solve_and_optimize(&p, seed);
-        assert_no_worse(&p, &raw, &o);
-        assert_eq!(o.optimized.carries, 5, "seed {seed}: {o:?}");
+        assert_eq!(optimized_carries(&p, seed), 5, "seed {seed}");
     }
 }
 
@@ -385,9 +387,7 @@ fn a_bar_pushed_against_the_wall_lets_the_agent_pass_its_end() {
     let Some(p) = common::benchmark("puzzles/p4-four-blocks.g") else {
         return;
     };
-    let (raw, o) = solve_and_optimize(&p, 4590274969586217793);
-    assert_no_worse(&p, &raw, &o);
-    assert_eq!(o.optimized.carries, 3, "{o:?}");
+    assert_eq!(optimized_carries(&p, 4590274969586217793), 3);
 }
 
 #[test]
