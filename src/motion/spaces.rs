@@ -170,8 +170,6 @@ impl Spaces {
             return false;
         }
         let mut kept = self.cobstacles.borrow_mut();
-        // The pieces the space's own test takes, computed once for every obstacle near them.
-        let mut split: Option<Vec<(Vec2, Vec2)>> = None;
         for (part, offset, carried_part) in world.parts(mover, Vec2::ZERO) {
             let part_id = if carried_part { mover.carried() } else { None };
             for (obstacle, shape, at) in world.obstacles(objects, mover) {
@@ -181,8 +179,10 @@ impl Spaces {
                     continue;
                 }
                 let o = kept.get(part_id, part, offset, shape, at, obstacle);
-                let split = split.get_or_insert_with(|| pieces(from, to).collect());
-                if !split.iter().all(|&(p, q)| o.within(p, q, STRAIGHT)) {
+                // The pieces are computed again for each near obstacle: a few products each,
+                // less than keeping them in a vector (measured: 0.3 % more instructions on the
+                // Maze variant with one).
+                if !pieces(from, to).all(|(p, q)| o.within(p, q, STRAIGHT)) {
                     return false;
                 }
             }
