@@ -22,7 +22,7 @@ use std::collections::BinaryHeap;
 use rustc_hash::{FxHashMap, FxHashSet};
 
 use super::cspace::CSpace;
-use super::roadmap::{Circle, Leaving, Roadmap, SLACK, tangent};
+use super::roadmap::{Circle, Roadmap, SLACK, Tangent, tangent};
 use crate::geometry::Vec2;
 use crate::stop::Stop;
 
@@ -292,13 +292,13 @@ impl Query<'_> {
                     if !b.supports(rt * sb) {
                         continue;
                     }
-                    let t = Leaving::new(k, sb, leave, arrive, rt);
+                    let t = Tangent::new(k, sb, leave, arrive, rt);
                     self.queue(r, from, &a, &t, NO_EDGE, open, closed);
                 }
             }
         } else {
             for (i, t) in self.map.leaving(r.circle, r.side).iter().enumerate() {
-                self.queue(r, from, &a, t, i as u32, open, closed);
+                self.queue(r, from, &a, &t.tangent, i as u32, open, closed);
             }
         }
         let b = self.circle(GOAL);
@@ -308,7 +308,7 @@ impl Query<'_> {
         if r.circle != START && !a.supports(rt * r.side) {
             return;
         }
-        let t = Leaving::new(GOAL, 1.0, leave, arrive, rt);
+        let t = Tangent::new(GOAL, 1.0, leave, arrive, rt);
         self.queue(r, from, &a, &t, NO_EDGE, open, closed);
     }
 
@@ -321,7 +321,7 @@ impl Query<'_> {
         r: &Reached,
         from: u32,
         a: &Circle,
-        t: &Leaving,
+        t: &Tangent,
         edge: u32,
         open: &mut BinaryHeap<Entry>,
         closed: &FxHashSet<u64>,

@@ -198,13 +198,12 @@ pub fn tangent(a: &Circle, sa: f64, b: &Circle, sb: f64) -> Option<(Vec2, Vec2, 
     ))
 }
 
-/// A tangent that leaves a corner circle with a side and arrives at another corner circle
-/// with `side`, both cones supporting it: an edge of the tangent graph, fixed by the roadmap
-/// alone (the exact planner's expansions of one circle and side, in every query). The planner
-/// also builds its tangents from a query's start and to its goal as values of this type, for
-/// that query alone.
-#[derive(Debug)]
-pub struct Leaving {
+/// A tangent that leaves a circle with a side and arrives at a target circle with `side`, both
+/// cones supporting it: its geometry alone. The exact planner builds the tangents from a query's
+/// start and to its goal as values of this type, for that query alone; the roadmap keeps its
+/// own between circles as [`Leaving`].
+#[derive(Debug, Clone, Copy)]
+pub struct Tangent {
     /// Index of the circle it arrives at.
     pub target: u32,
     /// The side it arrives with (`+1` or `-1`).
@@ -216,13 +215,10 @@ pub struct Leaving {
     pub rt: Vec2,
     /// Its length, `|arrive - leave|` (meters).
     pub length: f64,
-    /// Whether its segment and its end are free ([`Leaving::free`]): 0 not known yet, 1 free,
-    /// 2 not.
-    free: AtomicU8,
 }
 
-impl Leaving {
-    /// The tangent from `leave` to `arrive` (see the fields), its segment not checked yet.
+impl Tangent {
+    /// The tangent from `leave` to `arrive` (see the fields).
     pub fn new(target: u32, side: f64, leave: Vec2, arrive: Vec2, rt: Vec2) -> Self {
         Self {
             target,
@@ -231,6 +227,26 @@ impl Leaving {
             arrive,
             rt,
             length: (arrive - leave).length(),
+        }
+    }
+}
+
+/// A [`Tangent`] between two corner circles: an edge of the tangent graph, fixed by the roadmap
+/// alone (the exact planner's expansions of one circle and side, in every query), with the
+/// answer of whether it is free once asked.
+#[derive(Debug)]
+pub struct Leaving {
+    pub tangent: Tangent,
+    /// Whether its segment and its end are free ([`Leaving::free`]): 0 not known yet, 1 free,
+    /// 2 not.
+    free: AtomicU8,
+}
+
+impl Leaving {
+    /// The edge of `tangent`, its segment not checked yet.
+    pub fn new(tangent: Tangent) -> Self {
+        Self {
+            tangent,
             free: AtomicU8::new(0),
         }
     }
@@ -336,7 +352,7 @@ impl Roadmap {
                     if !a.supports(rt * side) || !b.supports(rt * sb) {
                         continue;
                     }
-                    out.push(Leaving::new(k as u32, sb, leave, arrive, rt));
+                    out.push(Leaving::new(Tangent::new(k as u32, sb, leave, arrive, rt)));
                 }
             }
             out.into_boxed_slice()
@@ -573,7 +589,10 @@ mod tests {
                         }
                     }
                 }
-                let got: Vec<(u32, f64)> = first.iter().map(|t| (t.target, t.side)).collect();
+                let got: Vec<(u32, f64)> = first
+                    .iter()
+                    .map(|t| (t.tangent.target, t.tangent.side))
+                    .collect();
                 assert_eq!(got, expected);
                 assert!(!got.is_empty());
             }

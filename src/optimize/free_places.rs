@@ -86,18 +86,24 @@ pub(super) fn carry(
     )
 }
 
-/// The carry of keyframes `f` from `state` and the walk to its pick, in the order
-/// [`crate::subproblem::SubStats::carry_first`] says.
+/// The walk to the pick of keyframes `f` from `state` and its carry, in the order
+/// [`crate::subproblem::SubStats::carry_first`] says ([`skeleton::with_grasp`]).
 pub(super) fn pick_place(
     opt: &mut Optimizer<'_>,
     state: &State,
     f: &Keyframes,
 ) -> Option<(PickPlace, State)> {
-    if !opt.stats.carry_first() {
-        let walk = approach(opt, state, f.pick)?;
-        return carry(opt, state, f, &walk);
-    }
-    let (mut done, next) = carry(opt, state, f, &[])?;
-    done.approach = approach(opt, state, f.pick)?;
-    Some((done, next))
+    let (cfg, stop) = (&opt.cfg.sub, &opt.stop);
+    skeleton::with_grasp(
+        opt.task,
+        &opt.spaces,
+        state,
+        f.grasp.object,
+        f.object_at,
+        f.grasp.offset,
+        cfg,
+        stop,
+        &mut opt.rng,
+        &mut opt.stats,
+    )
 }
