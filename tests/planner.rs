@@ -168,6 +168,38 @@ fn a_goal_behind_three_plugged_rows_is_reached_by_clearing_them() {
 }
 
 #[test]
+fn a_corner_nearer_the_goal_than_its_room_s_exit_does_not_hold_the_search() {
+    // A generated maze (seed 2, scene 5, two obstacles on the route): the goal object lies in
+    // a room whose one exit, a corridor exactly as wide as the agent, is in its far corner
+    // from the goal. Once an obstacle is out of that corridor, every place of the goal object
+    // in the room scores the same (the agent sees it, it does not see the goal). Ranked by the
+    // straight line to the goal, the room's near corner went first, each expansion there added
+    // more places a little nearer still, and at this seed the search spent 2,860 iterations
+    // (20 s) in that corner. Ranked by the goal object's route, the exit goes first.
+    use subgoal::pcg::{GenConfig, Placement, generate};
+    let cfg = GenConfig {
+        obstacles: 2,
+        placement: Placement::Route,
+        ..GenConfig::default()
+    };
+    let p = generate(2, 5, "pcg-2-r2-005", &cfg)
+        .expect("generates")
+        .puzzle;
+    let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 2);
+    // Iterations, not seconds, so that the test means the same on any machine.
+    for _ in 0..300 {
+        if *s.status() != Status::Running {
+            break;
+        }
+        s.step();
+    }
+    let Status::Solved(plan) = s.status().clone() else {
+        panic!("not solved in 300 iterations: {:?}", s.status())
+    };
+    validate(&p, &plan).expect("the plan is valid");
+}
+
+#[test]
 fn an_agent_boxed_in_by_the_one_object_it_reaches_is_not_given_up_after_two_visits() {
     // A generated maze (seed 2, scene 9, three obstacles on the route): the agent's room opens
     // through one cell, which the first obstacle plugs; the agent can only pull it up into the

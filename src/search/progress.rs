@@ -8,10 +8,17 @@
 //! walls (no agent, no other object: the exact planner on
 //! [`CSpace::object_among_walls`]) from where it lies to the goal region. A configuration ranks
 //! by how many movable obstacles lie across that route (its **blockers**: fewer first). Among
-//! configurations whose routes are both clear, the goal object nearer the goal (straight-line
-//! distance, as before this tie-break existed) ranks first; while obstacles block, moving the
-//! goal object nearer is no progress (it wedges the goal object against the first blocker), so
-//! those tie and the older configuration goes first.
+//! configurations whose routes are both clear, the shorter route ranks first; while obstacles
+//! block, moving the goal object nearer is no progress (it wedges the goal object against the
+//! first blocker), so those tie and the older configuration goes first.
+//!
+//! The route's length, not the straight line: in a room whose one exit lies on its far side
+//! from the goal, the straight line ranks the room's near corner first, and every expansion
+//! there adds more configurations a little nearer still, tied with the rest by s(x) and
+//! blockers, so the search stays in the corner. A puzzle with the goal object alone plans no
+//! route and keeps the straight line: there the route's length was measured to cost the
+//! benchmark's Maze 37 % more search time (a route of the object alone runs where no carry of
+//! it fits) and nothing measured gained from it.
 //!
 //! The route depends only on where the goal object lies, so routes are cached by that
 //! position; blockers are counted per configuration, exactly (each segment of the route against
@@ -37,8 +44,8 @@ const ROUTE_EXPANSIONS: usize = 20_000;
 pub struct Progress {
     /// Movable obstacles across the goal object's route.
     pub blockers: u32,
-    /// Straight-line distance from the goal object's center to the goal region's center,
-    /// meters.
+    /// How far the goal object still has to go, meters: the length of its route (with no
+    /// other object, the straight-line distance from its center to the goal region's center).
     pub to_go: f64,
 }
 
@@ -151,6 +158,8 @@ impl Routes {
                     .any(|w| !o.core.segment_at_least(w[0] - at, w[1] - at, keep))
             })
             .count() as u32;
+        // The route's length: the way the goal object still has to go round the walls.
+        let to_go = route.windows(2).map(|w| (w[1] - w[0]).length()).sum();
         Progress { blockers, to_go }
     }
 }
@@ -216,7 +225,15 @@ mod tests {
             route.len() > 2,
             "the route bends through the gap: {route:?}"
         );
-        assert!((p.to_go - (x.objects[cube] - Vec2::new(0.0, 1.65)).length()).abs() < 1e-12);
+        // The distance to go is the route's, longer than the straight line.
+        let along: f64 = route.windows(2).map(|w| (w[1] - w[0]).length()).sum();
+        assert!(
+            (p.to_go - along).abs() < 1e-12,
+            "{} against {along}",
+            p.to_go
+        );
+        let straight = (x.objects[cube] - Vec2::new(0.0, 1.65)).length();
+        assert!(p.to_go > straight + 0.1, "{} against {straight}", p.to_go);
     }
 
     #[test]
