@@ -18,7 +18,9 @@
 //! blockers, so the search stays in the corner. A puzzle with the goal object alone plans no
 //! route and keeps the straight line: there the route's length was measured to cost the
 //! benchmark's Maze 37 % more search time (a route of the object alone runs where no carry of
-//! it fits) and nothing measured gained from it.
+//! it fits) and nothing measured gained from it. It does not end plateaus: where the goal
+//! object waits at the mouth of a passage it cannot yet be carried through, the search still
+//! spends its expansions on the other objects' places (docs/planner.md gives the figures).
 //!
 //! The route depends only on where the goal object lies, so routes are cached by that
 //! position; blockers are counted per configuration, exactly (each segment of the route against
