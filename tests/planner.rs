@@ -167,6 +167,18 @@ fn a_goal_behind_three_plugged_rows_is_reached_by_clearing_them() {
     }
 }
 
+/// Scene `index` of `subgoal gen --seed 2 --placement route --obstacles K`.
+fn route_scene(obstacles: usize, index: u64) -> Puzzle {
+    use subgoal::pcg::{GenConfig, Placement, generate};
+    let cfg = GenConfig {
+        obstacles,
+        placement: Placement::Route,
+        ..GenConfig::default()
+    };
+    let name = format!("pcg-2-r{obstacles}-{index:03}");
+    generate(2, index, &name, &cfg).expect("generates").puzzle
+}
+
 #[test]
 fn a_corner_nearer_the_goal_than_its_room_s_exit_does_not_hold_the_search() {
     // A generated maze (seed 2, scene 5, two obstacles on the route): the goal object lies in
@@ -176,15 +188,7 @@ fn a_corner_nearer_the_goal_than_its_room_s_exit_does_not_hold_the_search() {
     // straight line to the goal, the room's near corner went first, each expansion there added
     // more places a little nearer still, and at this seed the search spent 2,860 iterations
     // (20 s) in that corner. Ranked by the goal object's route, the exit goes first.
-    use subgoal::pcg::{GenConfig, Placement, generate};
-    let cfg = GenConfig {
-        obstacles: 2,
-        placement: Placement::Route,
-        ..GenConfig::default()
-    };
-    let p = generate(2, 5, "pcg-2-r2-005", &cfg)
-        .expect("generates")
-        .puzzle;
+    let p = route_scene(2, 5);
     let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 2);
     // Iterations, not seconds, so that the test means the same on any machine.
     for _ in 0..300 {
@@ -207,16 +211,8 @@ fn an_agent_boxed_in_by_the_one_object_it_reaches_is_not_given_up_after_two_visi
     // seed the random subgoals of the first six expansions miss that strip, and the paper's
     // rule (every configuration tried twice) ended the search after 3 configurations and
     // 0.07 s. A tree that small is expanded again, and the search solves the puzzle.
-    use subgoal::pcg::{GenConfig, Placement, generate};
     use subgoal::search::MAX_VISITS;
-    let cfg = GenConfig {
-        obstacles: 3,
-        placement: Placement::Route,
-        ..GenConfig::default()
-    };
-    let p = generate(2, 9, "pcg-2-r3-009", &cfg)
-        .expect("generates")
-        .puzzle;
+    let p = route_scene(3, 9);
     let mut s = ForwardSearch::new(p.clone(), Preset::RndFpr.config(), 10530472706928867506);
     let status = s
         .run(Some(Instant::now() + Duration::from_secs(60)), |_| {})
