@@ -32,7 +32,7 @@
 use std::collections::HashMap;
 
 use crate::geometry::{COLLISION_TOLERANCE, Obstacle, Vec2};
-use crate::motion::{CObstacle, CSpace, ExactConfig, ExactOutcome, Roadmap, exact_path_in};
+use crate::motion::{self, CObstacle, CSpace, ExactConfig, ExactOutcome, Roadmap, exact_path_in};
 use crate::state::State;
 use crate::stop::Stop;
 use crate::task::Task;
@@ -70,6 +70,13 @@ fn key(p: Vec2) -> (u64, u64) {
     (p.x.to_bits(), p.y.to_bits())
 }
 
+/// One route of the goal object: its polyline, ending at the target, and its length (meters).
+#[derive(Debug)]
+struct Route {
+    path: Vec<Vec2>,
+    length: f64,
+}
+
 /// The goal object's routes among the walls, cached by its position.
 #[derive(Debug)]
 pub(super) struct Routes {
@@ -78,7 +85,7 @@ pub(super) struct Routes {
     /// The point of the goal region a route ends at: its center, or the free point of a 5 x 5
     /// grid over the region nearest the center when the center is not free.
     target: Vec2,
-    cache: HashMap<(u64, u64), Vec<Vec2>>,
+    cache: HashMap<(u64, u64), Route>,
     /// Every other object's C-obstacle for the goal object, with the object at the origin.
     obstacles: Vec<(usize, CObstacle)>,
 }
@@ -122,32 +129,37 @@ impl Routes {
         }
     }
 
-    /// The goal object's route from `from` (a polyline ending at the target). Not cut short by
+    /// The goal object's route from `from` and its length, planned on first use. Not cut short by
     /// a stop, so that the cache holds only finished routes: [`ROUTE_EXPANSIONS`] bounds it.
-    fn route(&mut self, from: Vec2) -> &[Vec2] {
+    fn planned(&mut self, from: Vec2) -> &Route {
         let stop = Stop::never();
         let (cs, map, target) = (&self.cs, &self.map, self.target);
         self.cache.entry(key(from)).or_insert_with(|| {
             let cfg = ExactConfig {
                 max_expansions: ROUTE_EXPANSIONS,
             };
-            match exact_path_in(map, cs, from, target, &cfg, &stop) {
+            let path = match exact_path_in(map, cs, from, target, &cfg, &stop) {
                 ExactOutcome::Found(path) => path,
                 _ => vec![from, target],
-            }
+            };
+            let length = motion::length(&path);
+            Route { path, length }
         })
     }
 
     /// The progress of configuration `x`.
     pub fn progress(&mut self, task: &Task, x: &State) -> Progress {
         let g = task.goal_object();
-        let to_go = (x.objects[g] - Vec2::from(task.goal().center)).length();
         if x.objects.len() < 2 {
-            // Nothing can block: no route needed.
+            // Nothing can block: no route needed, and the straight line is the distance.
+            let to_go = (x.objects[g] - Vec2::from(task.goal().center)).length();
             return Progress { blockers: 0, to_go };
         }
-        self.route(x.objects[g]);
-        let route = &self.cache[&key(x.objects[g])];
+        self.planned(x.objects[g]);
+        let Route {
+            path: route,
+            length,
+        } = &self.cache[&key(x.objects[g])];
         // Each obstacle's C-obstacle is built once at the origin and the route shifted to it.
         let blockers = self
             .obstacles
@@ -161,8 +173,10 @@ impl Routes {
             })
             .count() as u32;
         // The route's length: the way the goal object still has to go round the walls.
-        let to_go = route.windows(2).map(|w| (w[1] - w[0]).length()).sum();
-        Progress { blockers, to_go }
+        Progress {
+            blockers,
+            to_go: *length,
+        }
     }
 }
 
@@ -222,7 +236,7 @@ mod tests {
         x.objects[index(&task, "box1")] = Vec2::new(1.05, -0.6);
         let p = routes.progress(&task, &x);
         assert_eq!(p.blockers, 0, "{p:?}");
-        let route = routes.route(x.objects[cube]).to_vec();
+        let route = routes.planned(x.objects[cube]).path.clone();
         assert!(
             route.len() > 2,
             "the route bends through the gap: {route:?}"
